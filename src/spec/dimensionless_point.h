@@ -1,0 +1,25 @@
+#pragma once
+// One simulation point of a campaign, in the dimensionless numbers of the seed paper
+// (Ness 2022). Units: a = 1 (small radius), rho = 1, k_n = 1e4, see docs/spec.md.
+#include <cstdint>
+#include <optional>
+
+namespace rheo {
+
+struct DimensionlessPoint {
+  double a_over_L = 0;          // small radius over box length (before rounding N)
+  double stiffness_number = 0;  // gamma_dot * sqrt(rho a^3 / k_n)
+  double stokes_number = 0;     // rho gamma_dot a^2 / eta_f
+  double mu = 0;                // interparticle friction coefficient
+  double phi = 0;               // solid volume fraction
+  double strain = 0;            // total shear strain gamma_dot * t
+  double size_ratio = 1.4;      // large radius / small radius
+  double kt_over_kn = 0.7;      // tangential / normal contact stiffness
+  double h_min = 0.001;         // lubrication gap regularisation (units of a)
+  double h_cut = 0.05;          // lubrication gap cutoff (units of a)
+  std::optional<double> timestep;  // LAMMPS time units; empty = "auto"
+  std::int64_t seed = 123456;   // RNG seed of the packing (seed, seed + 1 for the types)
+  int replica = 0;              // replica index; replicas use distinct seeds
+};
+
+}  // namespace rheo

@@ -1,0 +1,23 @@
+#pragma once
+// Invalid user input (spec file, CLI option, query). The CLI turns it into a message
+// naming the field and the value, and exit status 2, before anything is stored.
+#include <stdexcept>
+#include <string>
+
+namespace rheo {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string field, std::string value, const std::string& message)
+      : std::runtime_error(field.empty() ? message
+                                         : field + " = " + value + ": " + message),
+        field_(std::move(field)), value_(std::move(value)) {}
+  const std::string& field() const { return field_; }
+  const std::string& value() const { return value_; }
+
+ private:
+  std::string field_;
+  std::string value_;
+};
+
+}  // namespace rheo

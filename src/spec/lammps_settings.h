@@ -1,0 +1,38 @@
+#pragma once
+// The LAMMPS quantities that realise one DimensionlessPoint (see lammps_mapping.h).
+#include <cstdint>
+
+namespace rheo {
+
+struct LammpsSettings {
+  // Fixed unit choices of the seed: a = 1, rho = 1, k_n = 1e4.
+  double radius_small = 1.0;
+  double density = 1.0;
+  double k_n = 1.0e4;
+
+  double radius_large = 1.4;
+  double diameter_small = 2.0;
+  double diameter_large = 2.8;
+  std::int64_t n_small = 0;  // LAMMPS type 2
+  std::int64_t n_large = 0;  // LAMMPS type 1 (as in the seed)
+  double box_length = 0;     // cubic box, chosen so that phi is exact for the rounded N
+  double realised_a_over_L = 0;
+
+  double k_t = 0;
+  double mu = 0;
+  double shear_rate = 0;       // erate of fix deform
+  double fluid_viscosity = 0;  // eta_f
+  double drag_coefficient = 0; // 6 pi eta_f a (fix viscous in the creation stage)
+  double drag_scale_large = 0; // fix viscous scale for type 1 (= size_ratio)
+  double h_min = 0;
+  double h_cut = 0;
+
+  double timestep = 0;
+  std::int64_t create_steps = 0;
+  std::int64_t run_steps = 0;
+  std::int64_t thermo_every = 0;  // output interval of the stress, in steps
+  std::int64_t seed_large = 0;    // create_atoms seed of type 1
+  std::int64_t seed_small = 0;    // create_atoms seed of type 2
+};
+
+}  // namespace rheo
