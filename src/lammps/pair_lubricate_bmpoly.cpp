@@ -1,0 +1,247 @@
+#include "lammps/pair_lubricate_bmpoly.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "lammps/imposed_flow.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+
+using namespace LAMMPS_NS;
+using rheo::lubrication::Vec3;
+
+namespace {
+Vec3 vec3(const double *a) { return {a[0], a[1], a[2]}; }
+void add_to(double *a, Vec3 b) {
+  a[0] += b.x;
+  a[1] += b.y;
+  a[2] += b.z;
+}
+void subtract_from(double *a, Vec3 b) {
+  a[0] -= b.x;
+  a[1] -= b.y;
+  a[2] -= b.z;
+}
+}  // namespace
+
+PairLubricateBmpoly::PairLubricateBmpoly(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  restartinfo = 0;    // in.run always restates the pair style
+  no_virial_fdotr_compute = 1;    // lubrication forces are not central: tally explicitly
+}
+
+PairLubricateBmpoly::~PairLubricateBmpoly()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairLubricateBmpoly::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   mu flaglog flagfld h_min h_cut flagHI flagVF
+------------------------------------------------------------------------- */
+
+void PairLubricateBmpoly::settings(int narg, char **arg)
+{
+  if (narg != 7)
+    error->all(FLERR,
+               "Illegal pair_style lubricate/bmpoly command: expected 7 arguments "
+               "(mu flaglog flagfld h_min h_cut flagHI flagVF), got {}",
+               narg);
+
+  auto flag = [&](int i, const char *name) {
+    const int value = utils::inumeric(FLERR, arg[i], false, lmp);
+    if (value != 0 && value != 1)
+      error->all(FLERR, "Illegal pair_style lubricate/bmpoly {} = {}: must be 0 or 1", name,
+                 arg[i]);
+    return value == 1;
+  };
+  lub_.viscosity = utils::numeric(FLERR, arg[0], false, lmp);
+  lub_.log_terms = flag(1, "flaglog");
+  drag_on_ = flag(2, "flagfld");
+  lub_.h_min = utils::numeric(FLERR, arg[3], false, lmp);
+  lub_.h_cut = utils::numeric(FLERR, arg[4], false, lmp);
+  pair_terms_on_ = flag(5, "flagHI");
+  const bool volume_fraction_correction = flag(6, "flagVF");
+
+  if (!(lub_.viscosity > 0))
+    error->all(FLERR, "Illegal pair_style lubricate/bmpoly mu = {}: must be > 0", arg[0]);
+  if (!(lub_.h_min > 0))
+    error->all(FLERR, "Illegal pair_style lubricate/bmpoly h_min = {}: must be > 0", arg[3]);
+  if (!(lub_.h_cut > lub_.h_min))
+    error->all(FLERR, "Illegal pair_style lubricate/bmpoly h_cut = {}: must exceed h_min = {}",
+               arg[4], arg[3]);
+  // The FLD volume-fraction correction rescales the drag (to ~0.5x Stokes at phi = 0.55):
+  // that is not the seed's model, so it is refused rather than half-implemented.
+  if (volume_fraction_correction)
+    error->all(FLERR, "pair_style lubricate/bmpoly flagVF = 1 is not supported: the "
+                      "volume-fraction correction is not part of this model; use flagVF = 0");
+}
+
+void PairLubricateBmpoly::coeff(int narg, char **arg)
+{
+  if (narg != 2)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J for "
+                      "lubricate/bmpoly takes no parameters");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+void PairLubricateBmpoly::init_style()
+{
+  if (!atom->sphere_flag)
+    error->all(FLERR, "Pair lubricate/bmpoly requires atom style sphere");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair lubricate/bmpoly requires ghost atoms store velocity: "
+                      "use comm_modify vel yes");
+
+  // Largest radius of each type over all ranks: cutoffs then cover every pair whose
+  // surface gap is below h_cut, whatever other styles ask for.
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
+  max_radius_.assign(ntypes + 1, 0.0);
+  MPI_Allreduce(local.data(), max_radius_.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  neighbor->request(this, instance_me);    // half list, like pair lubricate/poly's pairs
+}
+
+double PairLubricateBmpoly::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) error->all(FLERR, "All pair coeffs are not set");
+  return max_radius_[i] + max_radius_[j] + lub_.h_cut;
+}
+
+void PairLubricateBmpoly::setup()
+{
+  // The drag needs u_inf consistent across periodic images: with a deforming box that
+  // is only true when fix deform remaps velocities.
+  if (drag_on_ && domain->deform_flag && !domain->deform_vremap)
+    error->all(FLERR, "Pair lubricate/bmpoly requires fix deform with remap v "
+                      "(the imposed flow must be carried by ghost velocities)");
+}
+
+void PairLubricateBmpoly::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (pair_terms_on_) compute_pair_terms();
+  if (drag_on_) compute_drag();
+}
+
+/* ----------------------------------------------------------------------
+   pairwise lubrication on the particles' own relative motion (Ball & Melrose)
+------------------------------------------------------------------------- */
+
+void PairLubricateBmpoly::compute_pair_terms()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double gap_cut = lub_.h_cut;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const Vec3 xi = vec3(x[i]);
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const Vec3 rij = vec3(x[j]) - xi;    // from i to j
+      const double r = rheo::lubrication::norm(rij);
+      const double gap = r - radius[i] - radius[j];
+      if (gap >= gap_cut) continue;
+
+      const Vec3 n = (1.0 / r) * rij;
+      const auto resistance = rheo::lubrication::pair_resistance(radius[i], radius[j], gap, lub_);
+      const auto loads = rheo::lubrication::pair_loads(
+          resistance, n, {vec3(v[j]) - vec3(v[i]), vec3(omega[i]), vec3(omega[j])});
+
+      add_to(f[i], loads.force_i);
+      add_to(torque[i], loads.torque_i);
+      if (newton_pair || j < nlocal) {
+        subtract_from(f[j], loads.force_i);
+        add_to(torque[j], loads.torque_j);
+      }
+
+      if (vflag_either) {
+        // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
+        const Vec3 d = -rij;
+        const Vec3 fi = loads.force_i;
+        v_tally_tensor(i, j, nlocal, newton_pair, d.x * fi.x, d.y * fi.y, d.z * fi.z,
+                       0.5 * (d.x * fi.y + d.y * fi.x), 0.5 * (d.x * fi.z + d.z * fi.x),
+                       0.5 * (d.y * fi.z + d.z * fi.y));
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one-body Stokes drag against u_inf = Gamma (x - x_lo) + u_lo from the box deformation,
+   and its stresslet -(20/3) pi eta a^3 E_inf in the virial
+------------------------------------------------------------------------- */
+
+void PairLubricateBmpoly::compute_drag()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+
+  const auto flow = rheo::lubrication::ImposedFlow::from_box(
+      domain->h_inv, domain->h_rate, domain->h_ratelo, domain->boxlo);
+  const Vec3 omega_inf = flow.angular_velocity();
+  double strain_rate[6];
+  flow.strain_rate(strain_rate);
+
+  for (int i = 0; i < nlocal; i++) {
+    const Vec3 xi = vec3(x[i]);
+    const auto drag = rheo::lubrication::stokes_drag(
+        radius[i], lub_.viscosity, vec3(v[i]) - flow.velocity_at(xi), vec3(omega[i]) - omega_inf);
+    add_to(f[i], drag.force);
+    add_to(torque[i], drag.torque);
+
+    if (vflag_either) {
+      const double s = -rheo::lubrication::stresslet_coefficient(radius[i], lub_.viscosity);
+      if (vflag_global)
+        for (int k = 0; k < 6; k++) virial[k] += s * strain_rate[k];
+      if (vflag_atom)
+        for (int k = 0; k < 6; k++) vatom[i][k] += s * strain_rate[k];
+    }
+  }
+}

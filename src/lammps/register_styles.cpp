@@ -1,0 +1,15 @@
+#include "lammps/register_styles.h"
+
+#include "force.h"
+#include "lammps.h"
+#include "lammps/pair_lubricate_bmpoly.h"
+
+namespace rheo {
+
+// Debian's LAMMPS has no PLUGIN package; its style maps are public, so a style compiled
+// into our binary is added the way LAMMPS adds its own at construction.
+void register_styles(LAMMPS_NS::LAMMPS* lmp) {
+  (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::PairLubricateBmpoly::creator;
+}
+
+}  // namespace rheo

@@ -1,0 +1,10 @@
+#pragma once
+// Registers rheo-campaign's own LAMMPS styles (lubricate/bmpoly) in a LAMMPS instance.
+// Must be called for every new instance and again after every `clear`.
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace rheo {
+void register_styles(LAMMPS_NS::LAMMPS* lmp);
+}
