@@ -20,6 +20,7 @@ struct DimensionlessPoint {
   std::optional<double> timestep;  // LAMMPS time units; empty = "auto"
   std::int64_t seed = 123456;   // RNG seed of the packing (seed, seed + 1 for the types)
   int replica = 0;              // replica index; replicas use distinct seeds
+  std::int64_t dump_every = 0;  // particle dump interval in steps; 0 = no dump files
 };
 
 }  // namespace rheo

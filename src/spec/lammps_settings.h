@@ -28,7 +28,9 @@ struct LammpsSettings {
   double h_cut = 0;
 
   double timestep = 0;
+  double create_timestep = 0;  // timestep of the creation stage (no lubrication)
   std::int64_t create_steps = 0;
+  std::int64_t create_thermo_every = 0;  // thermo interval of the creation stage
   std::int64_t run_steps = 0;
   std::int64_t thermo_every = 0;  // output interval of the stress, in steps
   std::int64_t seed_large = 0;    // create_atoms seed of type 1

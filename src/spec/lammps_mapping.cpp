@@ -1,0 +1,87 @@
+#include "spec/lammps_mapping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "spec/auto_timestep.h"
+
+namespace rheo {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Rounds to the nearest integer, saturating instead of overflowing: absurd inputs then
+// fail the spec's range checks rather than invoke undefined behaviour.
+std::int64_t saturating_round(double x) {
+  constexpr double kLimit = 9.0e18;
+  if (!(x < kLimit)) return std::numeric_limits<std::int64_t>::max();
+  if (x < -kLimit) return std::numeric_limits<std::int64_t>::min();
+  return std::llround(x);
+}
+
+}  // namespace
+
+LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
+  LammpsSettings s;  // a, rho, k_n keep their seed values
+  const double a = s.radius_small;
+
+  s.radius_large = point.size_ratio * a;
+  s.diameter_small = 2 * a;
+  s.diameter_large = 2 * s.radius_large;
+
+  // Equal numbers n of each type. n is rounded from the requested a/L; the box is then
+  // resized so phi is exact, and the a/L actually simulated is stored.
+  const double pair_volume =
+      4.0 / 3.0 * kPi * (std::pow(a, 3) + std::pow(s.radius_large, 3));
+  const double nominal_length = a / point.a_over_L;
+  const std::int64_t n =
+      saturating_round(point.phi * std::pow(nominal_length, 3) / pair_volume);
+  s.n_large = n;
+  s.n_small = n;
+  s.box_length = std::cbrt(static_cast<double>(n) * pair_volume / point.phi);
+  s.realised_a_over_L = a / s.box_length;
+
+  s.k_t = point.kt_over_kn * s.k_n;
+  s.mu = point.mu;
+  s.shear_rate = point.stiffness_number * std::sqrt(s.k_n / (s.density * std::pow(a, 3)));
+  s.fluid_viscosity = s.density * s.shear_rate * a * a / point.stokes_number;
+  s.drag_coefficient = 6 * kPi * s.fluid_viscosity * a;
+  s.drag_scale_large = s.radius_large / a;  // Stokes drag grows linearly with radius
+  s.h_min = point.h_min * a;
+  s.h_cut = point.h_cut * a;
+
+  if (point.timestep) {
+    s.timestep = *point.timestep;
+  } else {
+    TimestepScales scales;
+    scales.radius_small = a;
+    scales.radius_large = s.radius_large;
+    scales.density = s.density;
+    scales.k_n = s.k_n;
+    scales.fluid_viscosity = s.fluid_viscosity;
+    scales.h_min = s.h_min;
+    s.timestep = auto_timestep(scales);
+  }
+
+  // The creation stage has no lubrication; its step only has to resolve the contact of
+  // the lightest (small-small) pair, and never exceeds the shear run's step.
+  const double small_mass = s.density * 4.0 / 3.0 * kPi * std::pow(a, 3);
+  const double small_pair_contact = contact_time(small_mass / 2, s.k_n);
+  s.create_timestep = std::min(s.timestep, small_pair_contact / 50);
+  s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
+  s.create_thermo_every = std::max<std::int64_t>(
+      1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));
+
+  const double strain_per_step = s.shear_rate * s.timestep;
+  s.run_steps = saturating_round(point.strain / strain_per_step);
+  s.thermo_every =
+      std::max<std::int64_t>(1, saturating_round(kStressOutputStrain / strain_per_step));
+
+  s.seed_large = point.seed;
+  s.seed_small = point.seed + 1;
+  return s;
+}
+
+}  // namespace rheo

@@ -1,0 +1,20 @@
+#pragma once
+// Dimensionless point -> LAMMPS quantities, in the seed's units (a = 1, rho = 1,
+// k_n = 1e4). Pure: no I/O, no validation (the spec parser validates every point it
+// produces, including the checks that need these settings). Formulas: docs/spec.md.
+#include "spec/dimensionless_point.h"
+#include "spec/lammps_settings.h"
+
+namespace rheo {
+
+// Duration of the creation stage in LAMMPS time units (the seed's 1e6 steps of 1e-4).
+inline constexpr double kCreateDuration = 100.0;
+// Strain between two stress outputs of the shear run (the seed: thermo 10000 at
+// erate 1e-3 and dt 1e-4).
+inline constexpr double kStressOutputStrain = 0.001;
+// Number of thermo lines the creation stage prints (the seed: 1e6 steps / 10000).
+inline constexpr double kCreateThermoLines = 100.0;
+
+LammpsSettings map_to_lammps(const DimensionlessPoint& point);
+
+}  // namespace rheo
