@@ -1,0 +1,84 @@
+#include "spec/point_hash.h"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <map>
+
+namespace rheo {
+namespace {
+
+std::string canonical_real(double x) {
+  if (x == 0) x = 0;  // -0 and 0 are the same point
+  return fmt::format("{:.17g}", x);
+}
+
+std::uint64_t fnv1a_64(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+}  // namespace
+
+std::string canonical_point_json(const DimensionlessPoint& p) {
+  // std::map keeps the keys sorted; values are already JSON text.
+  const std::map<std::string, std::string> fields = {
+      {"a_over_L", canonical_real(p.a_over_L)},
+      {"dump_every", fmt::format("{}", p.dump_every)},
+      {"h_cut", canonical_real(p.h_cut)},
+      {"h_min", canonical_real(p.h_min)},
+      {"kt_over_kn", canonical_real(p.kt_over_kn)},
+      {"mu", canonical_real(p.mu)},
+      {"phi", canonical_real(p.phi)},
+      {"replica", fmt::format("{}", p.replica)},
+      {"seed", fmt::format("{}", p.seed)},
+      {"size_ratio", canonical_real(p.size_ratio)},
+      {"stiffness_number", canonical_real(p.stiffness_number)},
+      {"stokes_number", canonical_real(p.stokes_number)},
+      {"strain", canonical_real(p.strain)},
+      {"timestep", p.timestep ? canonical_real(*p.timestep) : std::string("\"auto\"")},
+  };
+  std::string text = "{";
+  for (const auto& [key, value] : fields) {
+    if (text.size() > 1) text += ',';
+    text += '"' + key + "\":" + value;
+  }
+  return text + '}';
+}
+
+std::string fnv1a_64_hex(const std::string& text) {
+  return fmt::format("{:016x}", fnv1a_64(text));
+}
+
+std::string point_hash(const DimensionlessPoint& point) {
+  return fnv1a_64_hex(canonical_point_json(point));
+}
+
+nlohmann::json point_to_json(const DimensionlessPoint& p) {
+  nlohmann::json j;
+  j["a_over_L"] = p.a_over_L;
+  j["stiffness_number"] = p.stiffness_number;
+  j["stokes_number"] = p.stokes_number;
+  j["mu"] = p.mu;
+  j["phi"] = p.phi;
+  j["strain"] = p.strain;
+  j["size_ratio"] = p.size_ratio;
+  j["kt_over_kn"] = p.kt_over_kn;
+  j["h_min"] = p.h_min;
+  j["h_cut"] = p.h_cut;
+  if (p.timestep) {
+    j["timestep"] = *p.timestep;
+  } else {
+    j["timestep"] = "auto";
+  }
+  j["seed"] = p.seed;
+  j["replica"] = p.replica;
+  j["dump_every"] = p.dump_every;
+  return j;
+}
+
+}  // namespace rheo
