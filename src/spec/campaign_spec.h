@@ -1,0 +1,52 @@
+#pragma once
+// A campaign spec (JSON, docs/spec.md): a base point, sweeps whose Cartesian product gives
+// the points, and replicas with distinct seeds. Parsing validates everything, including
+// the checks that need the LAMMPS mapping, and throws InputError naming the field.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "spec/dimensionless_point.h"
+#include "spec/parameter_keys.h"
+
+namespace rheo {
+
+// Seed offset between replicas: replica r uses seed + 1000 r (and + 1 for the second
+// particle type), so replicas never share a packing seed.
+inline constexpr std::int64_t kReplicaSeedStride = 1000;
+// Largest campaign a spec may describe (guards against accidental huge products).
+inline constexpr std::size_t kMaxCampaignPoints = 100000;
+
+struct SweepAxis {
+  std::string key;                     // a parameter key (parameter_keys.h)
+  std::vector<ParameterValue> values;  // in spec order, non-empty, no duplicates
+};
+
+struct CampaignSpec {
+  std::string name;         // [A-Za-z0-9_.-]+, not "." or ".."; used as a folder name
+  std::string description;  // free text, never rendered into LAMMPS inputs
+  int replicas = 1;
+  DimensionlessPoint base;  // defaults + base values; swept keys are overridden per point
+  std::vector<SweepAxis> sweep;  // in spec order
+
+  // Number of points: product of sweep lengths times replicas.
+  std::size_t point_count() const;
+  // Replica-major: all points of replica 0, then replica 1, ... Within a replica, the
+  // Cartesian product over sweep axes with the first axis varying slowest (nested loops in
+  // spec order). Replica r has seed = point seed + 1000 r and replica = r.
+  std::vector<DimensionlessPoint> points() const;
+};
+
+// Parses and validates spec text. Errors: InputError with field paths like "base.mu",
+// "sweep.phi[2]", "replicas", or "spec" (malformed JSON, value "line L, column C").
+CampaignSpec parse_campaign_spec(const std::string& text);
+
+// Reads and parses a spec file; a missing or unreadable file is InputError("spec", path).
+CampaignSpec load_campaign_spec(const std::string& path);
+
+// The per-point checks (need the combination of values and the LAMMPS mapping): h_min <
+// h_cut, seeds within 32 bits, at least 10 particles, step counts LAMMPS accepts. The
+// error names the spec entry that set the offending value. parse_campaign_spec calls it.
+void validate_campaign_points(const CampaignSpec& spec);
+
+}  // namespace rheo

@@ -1,0 +1,135 @@
+#include "spec/parameter_keys.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "spec/input_error.h"
+
+namespace rheo {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxInt32 = 2147483647.0;  // LAMMPS reads seeds and intervals as int
+// Random close packing is ~0.64 and ordered packing of spheres ends at pi/sqrt(18).
+constexpr double kMaxPhi = 0.74;
+
+std::string range_text(const ParameterKey& key) {
+  std::string text;
+  if (key.minimum > -kInf) {
+    text = fmt::format("{} {}", key.minimum_open ? ">" : ">=", key.minimum);
+  }
+  if (key.maximum < kInf) {
+    if (!text.empty()) text += " and ";
+    text += fmt::format("{} {}", key.maximum_open ? "<" : "<=", key.maximum);
+  }
+  return text;
+}
+
+bool in_range(const ParameterKey& key, double x) {
+  const bool above = key.minimum_open ? x > key.minimum : x >= key.minimum;
+  const bool below = key.maximum_open ? x < key.maximum : x <= key.maximum;
+  return above && below;
+}
+
+}  // namespace
+
+const std::vector<ParameterKey>& parameter_keys() {
+  using K = ParameterKind;
+  static const std::vector<ParameterKey> keys = {
+      {"a_over_L", K::real, true, 0, true, kInf, false,
+       "small-particle radius over box length"},
+      {"stiffness_number", K::real, true, 0, true, kInf, false,
+       "shear rate in units of the contact frequency sqrt(k_n / rho a^3)"},
+      {"stokes_number", K::real, true, 0, true, kInf, false,
+       "rho gamma_dot a^2 / eta_f; it sets the fluid viscosity"},
+      {"mu", K::real, true, 0, false, kInf, false, "friction coefficient"},
+      {"phi", K::real, true, 0, true, kMaxPhi, true,
+       "volume fraction; spheres cannot pack beyond 0.74"},
+      {"strain", K::real, true, 0, true, kInf, false, "total shear strain"},
+      {"size_ratio", K::real, false, 1, false, kInf, false,
+       "large radius over small radius"},
+      {"kt_over_kn", K::real, false, 0, false, kInf, false,
+       "tangential over normal contact stiffness"},
+      {"h_min", K::real, false, 0, true, kInf, false,
+       "lubrication gap floor, in units of the small radius"},
+      {"h_cut", K::real, false, 0, true, kInf, false,
+       "lubrication gap cutoff, in units of the small radius"},
+      {"timestep", K::real_or_auto, false, 0, true, kInf, false,
+       "LAMMPS timestep, or \"auto\""},
+      {"seed", K::integer, false, 1, false, kMaxInt32, false,
+       "LAMMPS random seeds are positive 32-bit integers"},
+      {"dump_every", K::integer, false, 0, false, kMaxInt32, false,
+       "steps between particle dumps, 0 for none"},
+  };
+  return keys;
+}
+
+std::vector<std::string> parameter_key_names() {
+  std::vector<std::string> names;
+  for (const auto& key : parameter_keys()) names.emplace_back(key.name);
+  return names;
+}
+
+const ParameterKey* find_parameter_key(const std::string& name) {
+  for (const auto& key : parameter_keys()) {
+    if (name == key.name) return &key;
+  }
+  return nullptr;
+}
+
+std::string json_value_text(const nlohmann::ordered_json& json) {
+  constexpr std::size_t kMaxLength = 60;
+  std::string text = json.dump();
+  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
+  return text;
+}
+
+ParameterValue parse_parameter_value(const ParameterKey& key,
+                                     const nlohmann::ordered_json& json,
+                                     const std::string& field) {
+  const std::string text = json_value_text(json);
+  if (key.kind == ParameterKind::real_or_auto && json.is_string()) {
+    if (json.get<std::string>() == "auto") return std::nullopt;
+    throw InputError(field, text, "must be a number > 0 or \"auto\"");
+  }
+  if (!json.is_number()) {
+    const char* expected = key.kind == ParameterKind::integer        ? "an integer"
+                           : key.kind == ParameterKind::real_or_auto ? "a number or \"auto\""
+                                                                     : "a number";
+    throw InputError(field, text,
+                     fmt::format("must be {}, not a {}", expected, json.type_name()));
+  }
+  const double x = json.get<double>();
+  if (!std::isfinite(x)) throw InputError(field, text, "must be a finite number");
+  if (key.kind == ParameterKind::integer && x != std::floor(x)) {
+    throw InputError(field, text, "must be an integer");
+  }
+  if (!in_range(key, x)) {
+    throw InputError(field, text,
+                     fmt::format("must be {} ({})", range_text(key), key.why));
+  }
+  return x;
+}
+
+void set_parameter(DimensionlessPoint& point, const std::string& key,
+                   const ParameterValue& value) {
+  const double x = value.value_or(0);
+  if (key == "a_over_L") point.a_over_L = x;
+  else if (key == "stiffness_number") point.stiffness_number = x;
+  else if (key == "stokes_number") point.stokes_number = x;
+  else if (key == "mu") point.mu = x;
+  else if (key == "phi") point.phi = x;
+  else if (key == "strain") point.strain = x;
+  else if (key == "size_ratio") point.size_ratio = x;
+  else if (key == "kt_over_kn") point.kt_over_kn = x;
+  else if (key == "h_min") point.h_min = x;
+  else if (key == "h_cut") point.h_cut = x;
+  else if (key == "timestep") point.timestep = value;
+  else if (key == "seed") point.seed = static_cast<std::int64_t>(x);
+  else if (key == "dump_every") point.dump_every = static_cast<std::int64_t>(x);
+  else throw std::logic_error("set_parameter: no key " + key);
+}
+
+}  // namespace rheo
