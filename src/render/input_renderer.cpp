@@ -1,0 +1,141 @@
+#include "render/input_renderer.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <stdexcept>
+
+namespace rheo {
+namespace {
+
+std::string real(double x) { return fmt::format("{:.6g}", x); }
+std::string integer(std::int64_t x) { return fmt::format("{}", x); }
+
+std::string dump_command(std::int64_t every, const char* file) {
+  if (every <= 0) return "";
+  return fmt::format("dump id all custom {} {} id x y z radius", every, file);
+}
+
+bool is_plain_number(const std::string& text) {
+  static const std::regex number(R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
+  return std::regex_match(text, number);
+}
+
+// The only non-numeric values a template may receive: our own dump commands.
+bool is_generated_line(const std::string& name, const std::string& text) {
+  static const std::regex create_dump(
+      R"(dump id all custom [1-9][0-9]* create\.dump id x y z radius)");
+  static const std::regex run_dump(
+      R"(dump id all custom [1-9][0-9]* run\.dump id x y z radius)");
+  if (name == "create_dump_command") {
+    return text.empty() || std::regex_match(text, create_dump);
+  }
+  if (name == "run_dump_command") return text.empty() || std::regex_match(text, run_dump);
+  return false;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read template " + path.string());
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Written under a temporary name and renamed, so a reader never sees half a file.
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
+  }
+  std::filesystem::rename(partial, path);
+}
+
+}  // namespace
+
+std::map<std::string, std::string> template_values(const LammpsSettings& s,
+                                                   const DimensionlessPoint& point) {
+  return {
+      {"box_length", real(s.box_length)},
+      {"n_large", integer(s.n_large)},
+      {"n_small", integer(s.n_small)},
+      {"seed_large", integer(s.seed_large)},
+      {"seed_small", integer(s.seed_small)},
+      {"diameter_large", real(s.diameter_large)},
+      {"diameter_small", real(s.diameter_small)},
+      {"density", real(s.density)},
+      {"k_n", real(s.k_n)},
+      {"k_t", real(s.k_t)},
+      {"mu", real(s.mu)},
+      {"fluid_viscosity", real(s.fluid_viscosity)},
+      {"drag_coefficient", real(s.drag_coefficient)},
+      {"drag_scale_large", real(s.drag_scale_large)},
+      {"h_min", real(s.h_min)},
+      {"h_cut", real(s.h_cut)},
+      {"shear_rate", real(s.shear_rate)},
+      {"create_timestep", real(s.create_timestep)},
+      {"create_steps", integer(s.create_steps)},
+      {"create_thermo_every", integer(s.create_thermo_every)},
+      {"timestep", real(s.timestep)},
+      {"run_steps", integer(s.run_steps)},
+      {"thermo_every", integer(s.thermo_every)},
+      {"dump_every", integer(point.dump_every)},
+      {"create_dump_command", dump_command(point.dump_every, "create.dump")},
+      {"run_dump_command", dump_command(point.dump_every, "run.dump")},
+  };
+}
+
+std::string render_template(const std::string& text,
+                            const std::map<std::string, std::string>& values) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t line = 1;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (text.compare(i, 2, "{{") != 0) {
+      if (text[i] == '\n') ++line;
+      out += text[i++];
+      continue;
+    }
+    const std::size_t close = text.find("}}", i + 2);
+    const std::size_t newline = text.find('\n', i);
+    if (close == std::string::npos || close > newline) {
+      throw std::runtime_error(fmt::format("template line {}: unterminated '{{{{'", line));
+    }
+    const std::string name = text.substr(i + 2, close - i - 2);
+    const auto found = values.find(name);
+    if (found == values.end()) {
+      throw std::runtime_error(
+          fmt::format("template line {}: unknown placeholder {{{{{}}}}}", line, name));
+    }
+    if (!is_plain_number(found->second) && !is_generated_line(name, found->second)) {
+      throw std::runtime_error(fmt::format(
+          "template line {}: value '{}' of {{{{{}}}}} is not a number", line, found->second,
+          name));
+    }
+    out += found->second;
+    i = close + 2;
+  }
+  return out;
+}
+
+void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir) {
+  const auto values = template_values(settings, point);
+  const std::filesystem::path in_dir(template_dir);
+  const std::filesystem::path target(out_dir);
+  std::filesystem::create_directories(target);
+  for (const char* file : {kCreateInputFile, kRunInputFile}) {
+    const std::string text = read_file(in_dir / file);
+    try {
+      write_file(target / file, render_template(text, values));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error((in_dir / file).string() + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace rheo

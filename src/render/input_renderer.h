@@ -1,0 +1,36 @@
+#pragma once
+// LAMMPS inputs from templates (templates/in.create, templates/in.run): every {{name}} is
+// replaced by a validated number of the point's LammpsSettings, never by user text.
+#include <map>
+#include <string>
+
+#include "spec/dimensionless_point.h"
+#include "spec/lammps_settings.h"
+
+namespace rheo {
+
+// Fixed file names inside a point's folder (the templates hard-code the logs and data).
+inline constexpr const char* kCreateInputFile = "in.create";
+inline constexpr const char* kRunInputFile = "in.run";
+inline constexpr const char* kCreateLogFile = "create.log";
+inline constexpr const char* kRunLogFile = "run.log";
+inline constexpr const char* kPackingDataFile = "data.file";
+
+// Placeholder name -> text. Reals as %.6g (the seed's precision: 14.6381), integers in
+// full. Two generated lines, create_dump_command and run_dump_command, hold the dump
+// commands when point.dump_every > 0 and are empty otherwise.
+std::map<std::string, std::string> template_values(const LammpsSettings& settings,
+                                                   const DimensionlessPoint& point);
+
+// Replaces every {{name}}. Throws std::runtime_error naming the line if a placeholder has
+// no value, is unterminated, or its value is neither a plain number nor (for the
+// generated lines) one of the fixed command forms.
+std::string render_template(const std::string& text,
+                            const std::map<std::string, std::string>& values);
+
+// Renders template_dir/in.create and template_dir/in.run into out_dir (created if
+// missing). Throws std::runtime_error when a template cannot be read or a file written.
+void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir);
+
+}  // namespace rheo
