@@ -1,0 +1,36 @@
+#pragma once
+// The results database schema (docs/store.md) as numbered migrations; PRAGMA user_version
+// holds the number of the last one applied.
+#include <cstdint>
+#include <stdexcept>
+#include <string_view>
+#include <vector>
+
+namespace rheo {
+namespace sqlite { class Connection; }
+
+struct Migration {
+  int version;           // user_version after this migration
+  std::string_view sql;  // statements, run in one transaction
+};
+
+// PRAGMA application_id of rheo-campaign databases ("rhec").
+inline constexpr std::int32_t kApplicationId = 0x72686563;
+
+const std::vector<Migration>& schema_migrations();
+int latest_schema_version();
+
+// A database this build cannot use: written by a newer version, or not by rheo-campaign.
+class IncompatibleDatabase : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads only: throws IncompatibleDatabase unless the file is empty or a rheo-campaign
+// database of a schema version this build knows.
+void check_compatible(sqlite::Connection& db);
+
+// check_compatible, then the migrations the database lacks, each in its own transaction.
+void migrate(sqlite::Connection& db);
+
+}  // namespace rheo
