@@ -9,6 +9,14 @@
 #include <algorithm>
 #include <cmath>
 
+// The per-pair functions run for every close pair at every step: force inlining into the
+// pair style's loop (GCC/Clang at -O2 do not always inline them on their own).
+#if defined(__GNUC__)
+#define RHEO_LUBRICATION_INLINE inline __attribute__((always_inline))
+#else
+#define RHEO_LUBRICATION_INLINE inline
+#endif
+
 namespace rheo::lubrication {
 
 struct Vec3 {
@@ -60,29 +68,66 @@ struct ResistanceFunctionCoefficients {
   static double yc12_log(double b) { return 4 * b * b / (5 * cube(1 + b) * (1 + b)); }
 };
 
-// Resistance of a pair with radii a_i, a_j and surface gap h. Zero for h >= h_cut; for
-// h < h_min (overlapping pairs included) the value at h_min.
-inline PairResistance pair_resistance(double a_i, double a_j, double gap, const Settings& s) {
-  PairResistance r;
-  if (gap >= s.h_cut) return r;
+// Gap-independent part of a pair's resistance: depends on the radii and the viscosity
+// only, so the pair style can tabulate it per type pair when every atom of a type has
+// the same radius. With 1/xi = (a_i + a_j) / (2h), each coefficient of PairResistance is
+// (prefactor / h) or (prefactor * ln(1/xi)).
+struct PairPrefactors {
+  double half_radius_sum = 0;  // (a_i + a_j) / 2: ln(1/xi) = ln(half_radius_sum / h)
+  double xa_inverse_gap = 0;   // 6 pi eta a_i X^A_11[1/xi] (a_i + a_j) / 2, times 1/h
+  double xa_log = 0;           // 6 pi eta a_i X^A_11[log]
+  double ya_log = 0;           // 6 pi eta a_i Y^A_11[log]
+  double yb_i_log = 0;         // 4 pi eta a_i^2 Y^B_11[log](beta)
+  double yb_j_log = 0;         // 4 pi eta a_j^2 Y^B_11[log](1/beta)
+  double yc11_log = 0;         // 8 pi eta a_i^3 Y^C_11[log](beta)
+  double yc12_log = 0;         // pi eta (a_i + a_j)^3 Y^C_12[log](beta)
+  double yc22_log = 0;         // 8 pi eta a_j^3 Y^C_11[log](1/beta)
+};
+
+inline PairPrefactors pair_prefactors(double a_i, double a_j, const Settings& s) {
   using F = ResistanceFunctionCoefficients;
   constexpr double pi = 3.14159265358979323846;
-  const double h = std::max(gap, s.h_min);
   const double beta = a_j / a_i;
   const double inverse_beta = a_i / a_j;
-  const double xi = 2 * h / (a_i + a_j);
   const double eta = s.viscosity;
-  r.x_a = 6 * pi * eta * a_i * F::xa_inverse_gap(beta) / xi;
+  PairPrefactors p;
+  p.half_radius_sum = 0.5 * (a_i + a_j);
+  p.xa_inverse_gap = 6 * pi * eta * a_i * F::xa_inverse_gap(beta) * p.half_radius_sum;
+  p.xa_log = 6 * pi * eta * a_i * F::xa_log(beta);
+  p.ya_log = 6 * pi * eta * a_i * F::ya_log(beta);
+  p.yb_i_log = 4 * pi * eta * a_i * a_i * F::yb_log(beta);
+  p.yb_j_log = 4 * pi * eta * a_j * a_j * F::yb_log(inverse_beta);
+  p.yc11_log = 8 * pi * eta * a_i * a_i * a_i * F::yc11_log(beta);
+  p.yc12_log = pi * eta * F::cube(a_i + a_j) * F::yc12_log(beta);
+  p.yc22_log = 8 * pi * eta * a_j * a_j * a_j * F::yc11_log(inverse_beta);
+  return p;
+}
+
+// Resistance of a pair with prefactors p at surface gap h. Zero for h >= h_cut; for
+// h < h_min (overlapping pairs included) the value at h_min. One division and one log.
+RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p, double gap,
+                                                         const Settings& s) {
+  PairResistance r;
+  if (!(gap < s.h_cut)) return r;
+  const double h = gap > s.h_min ? gap : s.h_min;
+  const double inverse_h = 1 / h;
+  r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
-  const double log_xi = std::log(1 / xi);
-  r.x_a += 6 * pi * eta * a_i * F::xa_log(beta) * log_xi;
-  r.y_a = 6 * pi * eta * a_i * F::ya_log(beta) * log_xi;
-  r.y_b_i = 4 * pi * eta * a_i * a_i * F::yb_log(beta) * log_xi;
-  r.y_b_j = 4 * pi * eta * a_j * a_j * F::yb_log(inverse_beta) * log_xi;
-  r.y_c_11 = 8 * pi * eta * a_i * a_i * a_i * F::yc11_log(beta) * log_xi;
-  r.y_c_12 = pi * eta * F::cube(a_i + a_j) * F::yc12_log(beta) * log_xi;
-  r.y_c_22 = 8 * pi * eta * a_j * a_j * a_j * F::yc11_log(inverse_beta) * log_xi;
+  const double log_xi = std::log(p.half_radius_sum * inverse_h);  // ln(1/xi)
+  r.x_a += p.xa_log * log_xi;
+  r.y_a = p.ya_log * log_xi;
+  r.y_b_i = p.yb_i_log * log_xi;
+  r.y_b_j = p.yb_j_log * log_xi;
+  r.y_c_11 = p.yc11_log * log_xi;
+  r.y_c_12 = p.yc12_log * log_xi;
+  r.y_c_22 = p.yc22_log * log_xi;
   return r;
+}
+
+// Resistance of a pair with radii a_i, a_j and surface gap h (the same numbers as
+// resistance_at_gap(pair_prefactors(a_i, a_j, s), h, s), which is what it does).
+inline PairResistance pair_resistance(double a_i, double a_j, double gap, const Settings& s) {
+  return resistance_at_gap(pair_prefactors(a_i, a_j, s), gap, s);
 }
 
 // Motion of the pair: velocity of j relative to i, and the two angular velocities.
@@ -100,18 +145,37 @@ struct PairLoads {
 };
 
 // Loads of a pair with unit vector n from i to j. Exactly antisymmetric in force, and
-// unchanged when i and j are swapped (with n -> -n), by construction of the coefficients.
-inline PairLoads pair_loads(const PairResistance& r, Vec3 n, const PairMotion& m) {
+// unchanged when i and j are swapped (with n -> -n), by construction of the coefficients:
+//   F_i = X_A (du.n) n + Y_A (du - (du.n) n) + Y_B,i (w_i x n) + Y_B,j (w_j x n)
+//   T_i = Y_B,i (du x n) - Y_C,11 w_i_perp - Y_C,12 w_j_perp
+//   T_j = Y_B,j (du x n) - Y_C,12 w_i_perp - Y_C,22 w_j_perp,   w_perp = w - (w.n) n,
+// evaluated in the equivalent form F_i = Y_A du + (X_A - Y_A)(du.n) n + (Y_B,i w_i +
+// Y_B,j w_j) x n, T = Y_B (du x n) - (c_i w_i + c_j w_j) + (c_i w_i.n + c_j w_j.n) n
+// (fewer operations in the pair style's inner loop; equal up to round-off).
+RHEO_LUBRICATION_INLINE PairLoads pair_loads(const PairResistance& r, Vec3 n,
+                                             const PairMotion& m) {
   const Vec3 du = m.relative_velocity;
-  const Vec3 du_normal = dot(du, n) * n;
-  const Vec3 omega_i_perp = m.omega_i - dot(m.omega_i, n) * n;
-  const Vec3 omega_j_perp = m.omega_j - dot(m.omega_j, n) * n;
-  const Vec3 du_cross_n = cross(du, n);
+  const Vec3 wi = m.omega_i;
+  const Vec3 wj = m.omega_j;
+  const double du_n = du.x * n.x + du.y * n.y + du.z * n.z;
+  const double wi_n = wi.x * n.x + wi.y * n.y + wi.z * n.z;
+  const double wj_n = wj.x * n.x + wj.y * n.y + wj.z * n.z;
+  const double normal = (r.x_a - r.y_a) * du_n;
+  const Vec3 w{r.y_b_i * wi.x + r.y_b_j * wj.x, r.y_b_i * wi.y + r.y_b_j * wj.y,
+               r.y_b_i * wi.z + r.y_b_j * wj.z};
   PairLoads loads;
-  loads.force_i = r.x_a * du_normal + r.y_a * (du - du_normal) +
-                  r.y_b_i * cross(m.omega_i, n) + r.y_b_j * cross(m.omega_j, n);
-  loads.torque_i = r.y_b_i * du_cross_n - r.y_c_11 * omega_i_perp - r.y_c_12 * omega_j_perp;
-  loads.torque_j = r.y_b_j * du_cross_n - r.y_c_12 * omega_i_perp - r.y_c_22 * omega_j_perp;
+  loads.force_i = {r.y_a * du.x + normal * n.x + (w.y * n.z - w.z * n.y),
+                   r.y_a * du.y + normal * n.y + (w.z * n.x - w.x * n.z),
+                   r.y_a * du.z + normal * n.z + (w.x * n.y - w.y * n.x)};
+  const Vec3 c{du.y * n.z - du.z * n.y, du.z * n.x - du.x * n.z, du.x * n.y - du.y * n.x};
+  const double ti_n = r.y_c_11 * wi_n + r.y_c_12 * wj_n;
+  const double tj_n = r.y_c_12 * wi_n + r.y_c_22 * wj_n;
+  loads.torque_i = {r.y_b_i * c.x - (r.y_c_11 * wi.x + r.y_c_12 * wj.x) + ti_n * n.x,
+                    r.y_b_i * c.y - (r.y_c_11 * wi.y + r.y_c_12 * wj.y) + ti_n * n.y,
+                    r.y_b_i * c.z - (r.y_c_11 * wi.z + r.y_c_12 * wj.z) + ti_n * n.z};
+  loads.torque_j = {r.y_b_j * c.x - (r.y_c_12 * wi.x + r.y_c_22 * wj.x) + tj_n * n.x,
+                    r.y_b_j * c.y - (r.y_c_12 * wi.y + r.y_c_22 * wj.y) + tj_n * n.y,
+                    r.y_b_j * c.z - (r.y_c_12 * wi.z + r.y_c_22 * wj.z) + tj_n * n.z};
   return loads;
 }
 
@@ -122,7 +186,7 @@ struct DragLoads {
   Vec3 torque;
 };
 
-inline DragLoads stokes_drag(double a, double viscosity, Vec3 velocity_minus_flow,
+RHEO_LUBRICATION_INLINE DragLoads stokes_drag(double a, double viscosity, Vec3 velocity_minus_flow,
                              Vec3 omega_minus_flow) {
   constexpr double pi = 3.14159265358979323846;
   return {-(6 * pi * viscosity * a) * velocity_minus_flow,

@@ -131,6 +131,24 @@ void PairLubricateBmpoly::init_style()
   max_radius_.assign(ntypes + 1, 0.0);
   MPI_Allreduce(local.data(), max_radius_.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
+  // Types whose atoms all have one radius get tabulated prefactors (collective call).
+  type_radius_.assign(ntypes + 1, -1.0);
+  for (int t = 1; t <= ntypes; t++) {
+    double radius = 0;
+    if (atom->radius_consistency(t, radius) && radius > 0) type_radius_[t] = radius;
+  }
+  type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
+  type_reach_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
+  for (int ti = 1; ti <= ntypes; ti++)
+    for (int tj = 1; tj <= ntypes; tj++) {
+      const int k = ti * (ntypes + 1) + tj;
+      const double reach = max_radius_[ti] + max_radius_[tj] + lub_.h_cut;
+      type_reach_sq_[k] = reach * reach;
+      if (type_radius_[ti] > 0 && type_radius_[tj] > 0)
+        type_prefactors_[k] =
+            rheo::lubrication::pair_prefactors(type_radius_[ti], type_radius_[tj], lub_);
+    }
+
   neighbor->request(this, instance_me);    // half list, like pair lubricate/poly's pairs
 }
 
@@ -142,11 +160,14 @@ double PairLubricateBmpoly::init_one(int i, int j)
 
 void PairLubricateBmpoly::setup()
 {
-  // The drag needs u_inf consistent across periodic images: with a deforming box that
-  // is only true when fix deform remaps velocities.
-  if (drag_on_ && domain->deform_flag && !domain->deform_vremap)
-    error->all(FLERR, "Pair lubricate/bmpoly requires fix deform with remap v "
-                      "(the imposed flow must be carried by ghost velocities)");
+  // Both the drag (u_inf at the atom's own image) and the pair terms (u_j - u_i with j a
+  // ghost image across a sheared boundary) need velocities consistent across periodic
+  // images: with a deforming box that holds only when fix deform remaps velocities.
+  // (domain->deform_vremap is set in Domain::init, after Pair::init_style: hence here.)
+  if (domain->deform_flag && !domain->deform_vremap)
+    error->all(FLERR, "Pair lubricate/bmpoly requires fix deform with remap v: with remap x "
+                      "or remap none, velocities of periodic images differ from the imposed "
+                      "flow's (drag and pair terms would be wrong across the boundary)");
 }
 
 void PairLubricateBmpoly::compute(int eflag, int vflag)
@@ -168,43 +189,74 @@ void PairLubricateBmpoly::compute_pair_terms()
   double **f = atom->f;
   double **torque = atom->torque;
   const double *radius = atom->radius;
+  const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double gap_cut = lub_.h_cut;
+  const int stride = atom->ntypes + 1;
+  const double *type_radius = type_radius_.data();
+  const double *reach_sq = type_reach_sq_.data();
+  const rheo::lubrication::PairPrefactors *prefactors = type_prefactors_.data();
+  const rheo::lubrication::Settings settings = lub_;
+  const bool tally = vflag_either;
+  rheo::lubrication::PairPrefactors own;    // pairs whose radii are not their types'
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    const Vec3 xi = vec3(x[i]);
+    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    const double radius_i = radius[i];
+    const int itype = type[i];
+    const int row = itype * stride;
+    const bool i_tabulated = radius_i == type_radius[itype];
+
+    const Vec3 v_i = vec3(v[i]), omega_i = vec3(omega[i]);
+    Vec3 force_i, torque_i;    // loads on i, written once after its neighbours
+
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const Vec3 rij = vec3(x[j]) - xi;    // from i to j
-      const double r = rheo::lubrication::norm(rij);
-      const double gap = r - radius[i] - radius[j];
-      if (gap >= gap_cut) continue;
+      const double dx = x[j][0] - xi0, dy = x[j][1] - xi1, dz = x[j][2] - xi2;    // i to j
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int k = row + type[j];
+      // (max r_i + max r_j + h_cut)^2 of the type pair: exact for tabulated pairs, an
+      // upper bound for the others. Most listed pairs stop here, before any sqrt.
+      if (rsq >= reach_sq[k]) continue;
 
-      const Vec3 n = (1.0 / r) * rij;
-      const auto resistance = rheo::lubrication::pair_resistance(radius[i], radius[j], gap, lub_);
+      const rheo::lubrication::PairPrefactors *p = &prefactors[k];
+      double radius_sum;
+      if (i_tabulated && radius[j] == type_radius[type[j]]) {
+        radius_sum = 2 * p->half_radius_sum;
+      } else {
+        radius_sum = radius_i + radius[j];
+        const double reach = radius_sum + settings.h_cut;
+        if (rsq >= reach * reach) continue;
+        own = rheo::lubrication::pair_prefactors(radius_i, radius[j], settings);
+        p = &own;
+      }
+
+      const double r = std::sqrt(rsq);
+      const auto resistance = rheo::lubrication::resistance_at_gap(*p, r - radius_sum, settings);
+      const double inverse_r = 1.0 / r;
+      const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
       const auto loads = rheo::lubrication::pair_loads(
-          resistance, n, {vec3(v[j]) - vec3(v[i]), vec3(omega[i]), vec3(omega[j])});
+          resistance, n, {vec3(v[j]) - v_i, omega_i, vec3(omega[j])});
 
-      add_to(f[i], loads.force_i);
-      add_to(torque[i], loads.torque_i);
+      force_i = force_i + loads.force_i;
+      torque_i = torque_i + loads.torque_i;
       if (newton_pair || j < nlocal) {
         subtract_from(f[j], loads.force_i);
         add_to(torque[j], loads.torque_j);
       }
-
-      if (vflag_either) {
+      if (tally) {
         // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
-        const Vec3 d = -rij;
         const Vec3 fi = loads.force_i;
-        v_tally_tensor(i, j, nlocal, newton_pair, d.x * fi.x, d.y * fi.y, d.z * fi.z,
-                       0.5 * (d.x * fi.y + d.y * fi.x), 0.5 * (d.x * fi.z + d.z * fi.x),
-                       0.5 * (d.y * fi.z + d.z * fi.y));
+        v_tally_tensor(i, j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y, -dz * fi.z,
+                       -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
+                       -0.5 * (dy * fi.z + dz * fi.y));
       }
     }
+    add_to(f[i], force_i);
+    add_to(torque[i], torque_i);
   }
 }
 

@@ -40,6 +40,16 @@ class PairLubricateBmpoly : public Pair {
   bool pair_terms_on_ = true;  // flagHI: pairwise lubrication
   std::vector<double> max_radius_;  // per type, over all atoms: bounds the cutoff
 
+  // Per type pair (ntypes + 1)^2, filled in init_style. type_radius_[t] is the radius of
+  // every atom of type t, or -1 when the type's radii differ. type_reach_sq_ holds
+  // (max r_i + max r_j + h_cut)^2, the early rejection of listed pairs; type_prefactors_
+  // the prefactors, used only for pairs whose two radii equal type_radius_ (checked per
+  // pair, so radii changed during a run stay correct: such pairs are evaluated from
+  // their own radii).
+  std::vector<double> type_radius_;
+  std::vector<rheo::lubrication::PairPrefactors> type_prefactors_;
+  std::vector<double> type_reach_sq_;
+
   void allocate();
   void compute_pair_terms();
   void compute_drag();
