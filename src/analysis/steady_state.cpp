@@ -76,7 +76,7 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
   const std::size_t n = y.size();
   if (std::any_of(y.begin(), y.end(), [](double v) { return !std::isfinite(v); })) {
     e.mean = e.std_error = e.naive_std_error = nan;
-    flag(e, "non-finite values in the series");
+    flag(e, "non-finite values");
     return e;
   }
 
@@ -88,7 +88,7 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
     e.cut_index = n;
     e.cut_strain = n ? strain.back() : 0;
     e.mean = e.std_error = e.naive_std_error = nan;
-    flag(e, "series ends before the minimum transient strain");
+    flag(e, "ends before the minimum transient strain");
     return e;
   }
   const MserCut cut = mser_truncation(y, min_cut, std::max(max_cut, min_cut), options.mser_batch);
@@ -118,17 +118,18 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
     flag(e, "too few samples after the cut");
   }
   if (!m.window_converged) {
-    flag(e, "autocorrelation time not resolved within a quarter of the retained series");
+    // No window W <= n/4 reached W >= c tau_int: correlated over the whole record.
+    flag(e, "autocorrelation time unresolved");
   }
   if (e.n_effective < options.min_independent_samples) {
     flag(e, "fewer than " + std::to_string(static_cast<int>(options.min_independent_samples)) +
-                " independent samples after the cut");
+                " independent samples");
   }
   const double span = strain.back() - e.cut_strain;
   const double drift = std::abs(trend.slope) * span;
   if (std::abs(trend.slope) > options.trend_sigmas * trend.slope_error &&
       drift > options.trend_relative * std::abs(e.mean)) {
-    flag(e, "significant drift after the cut");
+    flag(e, "significant drift");
   }
   return e;
 }

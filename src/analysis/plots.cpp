@@ -1,0 +1,264 @@
+#include "analysis/plots.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "analysis/gnuplot_figure.h"
+#include "analysis/value_format.h"
+
+namespace rheo::analysis {
+namespace {
+
+// Colour-blind-safe palette (Okabe-Ito).
+constexpr const char* kBlue = "#0072B2";
+constexpr const char* kVermillion = "#D55E00";
+constexpr const char* kGrey = "#555555";
+
+// Shared look: thick border, outward-free ticks, readable key.
+std::string common_style(const PlotOptions& options) {
+  std::string s =
+      "set border lw 1.5\n"
+      "set tics scale 1.5, 0.75\n"
+      "set key spacing 1.25 samplen 2.5\n"
+      "set bars small\n"
+      "set lmargin 11\nset bmargin 4\n";
+  if (!options.title.empty()) s += "set title " + gnuplot_quote(options.title) + " noenhanced\n";
+  return s;
+}
+
+std::string fit_key(const FitResult& fit) {
+  std::string key;
+  if (fit.model == FitModel::kMaronPierce) {
+    key = "{/:Italic A}(1 − {/:Italic φ}/{/:Italic φ}_J)^{−2}";
+  } else {
+    key = "{/:Italic A}(1 − {/:Italic φ}/{/:Italic φ}_J)^{−{/:Italic β}}, {/:Italic β} = " +
+          format_with_error(fit.value("beta"), fit.error("beta"));
+  }
+  if (fit.dof > 0) key += fmt::format(", χ^2/dof = {:.2f}", fit.chi2_per_dof);
+  return key;
+}
+
+// gnuplot enhanced text from our own strings: escape the few markup characters.
+std::string enhanced_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~')
+      out += "\\\\";
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult* fit,
+                          const std::filesystem::path& output, const PlotOptions& options) {
+  std::set<std::size_t> left_out;
+  if (fit)
+    for (const ExcludedPoint& e : fit->excluded) left_out.insert(e.index);
+
+  std::string used_data, left_data;
+  double phi_lo = INFINITY, phi_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const FlowCurveRow& r = rows[i];
+    const double y = r.quantities.eta_r.mean;
+    const double e = std::isfinite(r.quantities.eta_r.std_error) ? r.quantities.eta_r.std_error : 0;
+    if (!std::isfinite(r.phi) || !std::isfinite(y) || !(y > 0)) continue;  // not on a log axis
+    const std::string line = fmt::format("{:.9g} {:.9g} {:.9g}\n", r.phi, y, e);
+    (left_out.count(i) ? left_data : used_data) += line;
+    phi_lo = std::min(phi_lo, r.phi);
+    phi_hi = std::max(phi_hi, r.phi);
+    y_lo = std::min(y_lo, y - e > 0 ? y - e : y / 2);
+    y_hi = std::max(y_hi, y + e);
+  }
+  if (used_data.empty() && left_data.empty())
+    throw std::invalid_argument("no point with a positive, finite eta_r to plot");
+
+  const bool with_fit = fit && fit->converged;
+  const double phi_j = with_fit ? fit->value("phi_J") : NAN;
+  if (with_fit) phi_hi = std::max(phi_hi, phi_j);
+  const double x_pad = std::max(0.01, 0.06 * (phi_hi - phi_lo));
+  const double x_min = phi_lo - x_pad, x_max = phi_hi + x_pad;
+
+  GnuplotFigure fig(output, options.sources_dir);
+  std::string plot;
+  const auto add = [&plot](const std::string& clause) {
+    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
+  };
+  if (!used_data.empty())
+    add(fig.data("points.dat", used_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'simulation (mean ± s.e.)'", kBlue));
+  if (!left_data.empty())
+    add(fig.data("left_out.dat", left_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'left out of the fit'", kGrey));
+  std::string extra;
+  if (with_fit) {
+    // Points crowd towards phi_J, where the curve turns up: space them in log(phi_J - phi).
+    std::string curve;
+    const double span = phi_j - x_min;
+    for (int k = 0; k <= 400; ++k) {
+      const double phi = phi_j - span * std::pow(1e-6, k / 400.0);
+      curve += fmt::format("{:.9g} {:.9g}\n", phi, evaluate_fit(*fit, phi));
+    }
+    add(fig.data("fit.dat", curve) +
+        fmt::format(" using 1:2 with lines lw 2.5 lc rgb '{}' title \"{}\"", kVermillion,
+                    fit_key(*fit)));
+    add(fmt::format("keyentry with lines dt 2 lw 2 lc rgb '{}' title \"{{/:Italic φ}}_J = {}\"",
+                    kGrey, format_with_error(phi_j, fit->error("phi_J"))));
+    extra = fmt::format("set arrow from {0:.9g}, graph 0 to {0:.9g}, graph 1 nohead dt 2 lw 2 "
+                        "lc rgb '{1}' back\n", phi_j, kGrey);
+  }
+
+  std::string body = common_style(options);
+  body += "set xlabel '{/:Italic φ}'\n"
+          "set ylabel '{/:Italic η}_r' offset 1,0\n"
+          "set logscale y\nset format y '10^{%L}'\nset mytics 10\n"
+          "set key bottom left Left reverse\n";
+  // The curve leaves through the top next to phi_J, so the key goes in a decade of headroom
+  // below the data, where neither points nor curve can reach it.
+  body += fmt::format("set xrange [{:.9g}:{:.9g}]\nset yrange [{:.9g}:{:.9g}]\n", x_min, x_max,
+                      y_lo / 10.0, y_hi * 3.0);
+  body += extra + plot + "\n";
+  fig.render(body);
+}
+
+void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fit,
+                       const std::filesystem::path& output, const PlotOptions& options) {
+  std::set<std::size_t> left_out;
+  if (fit)
+    for (const ExcludedPoint& e : fit->friction.excluded) left_out.insert(e.index);
+  std::string used_data, left_data;
+  double j_lo = INFINITY, j_hi = -INFINITY;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RheologyQuantities& q = rows[i].quantities;
+    const double j = q.viscous_number.mean, mu = q.mu_m.mean;
+    if (!std::isfinite(j) || !(j > 0) || !std::isfinite(mu)) continue;
+    const auto finite_or_zero = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    // xyerrorbars on a log axis: keep the lower J bar positive.
+    const double je = std::min(finite_or_zero(q.viscous_number.std_error), 0.999 * j);
+    const std::string line = fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}\n", j, mu, je,
+                                         finite_or_zero(q.mu_m.std_error));
+    (left_out.count(i) ? left_data : used_data) += line;
+    j_lo = std::min(j_lo, j);
+    j_hi = std::max(j_hi, j);
+  }
+  if (used_data.empty() && left_data.empty())
+    throw std::invalid_argument("no point with a positive, finite J to plot");
+  const double x_min = j_lo / 2.5, x_max = j_hi * 2.5;
+
+  GnuplotFigure fig(output, options.sources_dir);
+  std::string plot;
+  const auto add = [&plot](const std::string& clause) {
+    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
+  };
+  if (!used_data.empty())
+    add(fig.data("points.dat", used_data) +
+        fmt::format(" using 1:2:3:4 with xyerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'simulation (mean ± s.e.)'", kBlue));
+  if (!left_data.empty())
+    add(fig.data("left_out.dat", left_data) +
+        fmt::format(" using 1:2:3:4 with xyerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'left out of the fit'", kGrey));
+  std::string label;
+  if (fit && fit->friction.converged) {
+    const FitResult& f = fit->friction;
+    std::string curve;
+    for (int k = 0; k <= 300; ++k) {
+      const double j = x_min * std::pow(x_max / x_min, k / 300.0);
+      curve += fmt::format("{:.9g} {:.9g}\n", j, evaluate_fit(f, j));
+    }
+    add(fig.data("fit.dat", curve) +
+        fmt::format(" using 1:2 with lines lw 2.5 lc rgb '{}' "
+                    "title 'Boyer, Guazzelli \\& Pouliquen (2011)'", kVermillion));
+    label = fmt::format(
+        "set label 1 \"{{/:Italic μ}}_1 = {}\\n{{/:Italic μ}}_2 = {}\\n{{/:Italic J}}_0 = {}\\n"
+        "{{/:Italic φ}}_m = {}{}\" at graph 0.96, graph 0.30 right front\n",
+        format_with_error(f.value("mu1"), f.error("mu1")),
+        format_with_error(f.value("mu2"), f.error("mu2")),
+        format_with_error(f.value("J0"), f.error("J0")),
+        format_with_error(f.value("phi_m"), f.error("phi_m")),
+        f.dof > 0 ? fmt::format("\\nχ^2/dof = {:.2f}", f.chi2_per_dof) : std::string());
+  }
+
+  std::string body = common_style(options);
+  body += "set xlabel '{/:Italic J} = {/:Italic η}_f{/:Italic γ̇}/{/:Italic P}'\n"
+          "set ylabel '{/:Italic μ}_m = {/:Italic σ}_{xy}/{/:Italic P}' offset 1,0\n"
+          "set logscale x\nset format x '10^{%L}'\nset mxtics 10\n"
+          "set key top left Left reverse\n";
+  body += fmt::format("set xrange [{:.9g}:{:.9g}]\n", x_min, x_max);
+  body += label + plot + "\n";
+  fig.render(body);
+}
+
+void plot_strain_series(const std::vector<double>& strain, const std::vector<double>& eta_r,
+                        const SteadyStateEstimate& ss, const std::filesystem::path& output,
+                        const PlotOptions& options) {
+  if (strain.size() != eta_r.size() || strain.empty())
+    throw std::invalid_argument("strain series: strain and eta_r empty or of unequal length");
+  std::string raw;
+  raw.reserve(strain.size() * 24);
+  double retained_hi = -INFINITY, retained_lo = INFINITY, all_hi = -INFINITY;
+  for (std::size_t i = 0; i < strain.size(); ++i) {
+    if (!std::isfinite(strain[i]) || !std::isfinite(eta_r[i])) continue;
+    raw += fmt::format("{:.9g} {:.9g}\n", strain[i], eta_r[i]);
+    all_hi = std::max(all_hi, eta_r[i]);
+    if (i >= ss.cut_index) {
+      retained_hi = std::max(retained_hi, eta_r[i]);
+      retained_lo = std::min(retained_lo, eta_r[i]);
+    }
+  }
+  GnuplotFigure fig(output, options.sources_dir);
+  std::string plot = "plot " + fig.data("series.dat", raw) +
+                     fmt::format(" using 1:2 with lines lw 1 lc rgb '#A0A0A0' "
+                                 "title 'instantaneous'");
+  std::string extra;
+  const bool have_mean = std::isfinite(ss.mean) && ss.cut_index < strain.size();
+  if (have_mean) {
+    const double se = std::isfinite(ss.std_error) ? ss.std_error : 0;
+    const std::string band = fmt::format("{0:.9g} {1:.9g} {2:.9g}\n{3:.9g} {1:.9g} {2:.9g}\n",
+                                         ss.cut_strain, ss.mean - se, ss.mean + se,
+                                         strain.back());
+    const std::string mean_line = fmt::format("{0:.9g} {1:.9g}\n{2:.9g} {1:.9g}\n", ss.cut_strain,
+                                              ss.mean, strain.back());
+    plot += ", \\\n     " + fig.data("band.dat", band) +
+            fmt::format(" using 1:2:3 with filledcurves fs transparent solid 0.35 noborder "
+                        "lc rgb '{}' notitle", kVermillion);
+    plot += ", \\\n     " + fig.data("mean.dat", mean_line) +
+            fmt::format(" using 1:2 with lines lw 3 lc rgb '{}' "
+                        "title \"{}: ⟨{{/:Italic η}}_r⟩ = {} (± s.e.)\"",
+                        kVermillion, ss.no_plateau ? "mean after the cut" : "steady state",
+                        format_with_error(ss.mean, se));
+    plot += fmt::format(", \\\n     keyentry with lines dt 2 lw 2 lc rgb '{}' "
+                        "title \"end of transient, {{/:Italic γ̇t}} = {:.2f}\"",
+                        kGrey, ss.cut_strain);
+    // Up to the top of the data only: the key lives in the headroom above (set offsets).
+    extra += fmt::format("set arrow from {0:.9g}, graph 0 to {0:.9g}, graph 0.69 nohead dt 2 "
+                         "lw 2 lc rgb '{1}' back\n", ss.cut_strain, kGrey);
+  }
+  if (ss.no_plateau) {
+    extra += fmt::format("set label 2 \"no plateau\\n{{/*0.75 {}}}\" at graph 0.03, graph 0.12 "
+                         "left front tc rgb '{}'\n", enhanced_escape(ss.no_plateau_reason),
+                         kVermillion);
+  }
+  // A start-up overshoot far above the plateau would flatten it: clip the view instead.
+  const double view_hi = retained_lo + 4 * (retained_hi - retained_lo);
+  if (have_mean && std::isfinite(retained_hi) && all_hi > view_hi)
+    extra += fmt::format("set yrange [*:{:.9g}]\n", view_hi);
+
+  std::string body = common_style(options);
+  body += "set xlabel 'strain {/:Italic γ̇t}'\n"
+          "set ylabel '{/:Italic η}_r = {/:Italic σ}_{xy}/{/:Italic η}_f{/:Italic γ̇}' "
+          "offset 1,0\n"
+          "set key top right\nset offsets 0, 0, graph 0.45, 0\n";
+  body += fmt::format("set xrange [0:{:.9g}]\n", strain.back());
+  body += extra + plot + "\n";
+  fig.render(body);
+}
+
+}  // namespace rheo::analysis

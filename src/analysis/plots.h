@@ -1,0 +1,36 @@
+#pragma once
+// Paper-style figures of a campaign, rendered with gnuplot (PNG via pngcairo, SVG, PDF).
+// Each function throws std::runtime_error when gnuplot fails, std::invalid_argument for an
+// unsupported extension or unusable data.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/flow_curve_table.h"
+#include "analysis/steady_state.h"
+#include "analysis/viscosity_fits.h"
+
+namespace rheo::analysis {
+
+struct PlotOptions {
+  std::string title;                  // optional, printed verbatim above the axes
+  std::filesystem::path sources_dir;  // non-empty: keep the gnuplot script and data here
+};
+
+// eta_r vs phi, log y, error bars; with a fit (kMaronPierce or kFreeExponent, fitted on
+// viscosity_fit_data(rows)): the curve, phi_J as a dashed line with its value in the key,
+// and the rows the fit left out as open symbols.
+void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult* fit,
+                          const std::filesystem::path& output, const PlotOptions& options = {});
+
+// mu_m vs J, log x, error bars in both; with a Boyer fit, the mu_m(J) curve and parameters.
+void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fit,
+                       const std::filesystem::path& output, const PlotOptions& options = {});
+
+// eta_r against strain for one run (the seed's Fig. 1(e)): the raw series in grey, the
+// steady-state mean +- standard error as a band after the cut, the cut as a dashed line.
+void plot_strain_series(const std::vector<double>& strain, const std::vector<double>& eta_r,
+                        const SteadyStateEstimate& steady_state,
+                        const std::filesystem::path& output, const PlotOptions& options = {});
+
+}  // namespace rheo::analysis
