@@ -174,8 +174,9 @@ TEST(AutoTimestep, LubricationBoundForTheSeed) {
   const LammpsSettings s = map_to_lammps(p);
   EXPECT_NEAR(s.timestep, 2.20e-4, 1e-15);
   EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00022");
-  EXPECT_NEAR(s.create_timestep, 2.20e-4, 1e-15);  // below the contact bound 9.09e-4
-  EXPECT_EQ(s.create_steps, 454545);                // 100 / 2.2e-4
+  // "auto" creation resolves only the small-small contact: pi sqrt(2.0944 / 1e4) / 50.
+  EXPECT_NEAR(s.create_timestep, 9.0930e-4, 1e-8);
+  EXPECT_EQ(s.create_steps, 109974);                // 100 / 9.0930e-4
   EXPECT_EQ(s.run_steps, 13636364);                 // 3 / (1e-3 * 2.2e-4)
 }
 
@@ -198,7 +199,7 @@ TEST(AutoTimestep, DemoPoint) {
   const LammpsSettings s = map_to_lammps(p);
   EXPECT_NEAR(s.timestep, 4.41e-5, 1e-16);
   EXPECT_EQ(s.run_steps, 4535147);
-  EXPECT_EQ(s.create_steps, 2267574);
+  EXPECT_EQ(s.create_steps, 109974);  // contact-bound creation, independent of eta_f
 }
 
 }  // namespace

@@ -140,6 +140,8 @@ TEST(Render, SeedPointGivesTheSeedScripts) {
   // The seed printed 6 pi eta_f a = 1.88496 to 3 figures as 1.88; we print %.6g.
   replace_command(create, "fix 2 all viscous 1.88 scale 1 1.4",
                   {"fix 2 all viscous 1.88496 scale 1 1.4"});
+  // The worker opens the log before the first command; the script appends to it.
+  replace_command(create, "log create.log", {"log create.log append"});
   EXPECT_EQ(commands(out.create), create) << out.create;
 
   std::vector<std::string> run = commands(kSeedRun);
@@ -150,6 +152,7 @@ TEST(Render, SeedPointGivesTheSeedScripts) {
                   {"thermo_style custom step time c_str[1] c_str[2] c_str[3] c_str[4] "
                    "c_str[5] c_str[6]"});
   replace_command(run, "thermo 10000", {"thermo 10000", "thermo_modify flush yes"});
+  replace_command(run, "log run.log", {"log run.log append"});
   EXPECT_EQ(commands(out.run), run) << out.run;
 }
 
@@ -166,7 +169,7 @@ TEST(Render, SeedNumbersLineByLine) {
                            "set type 1 diameter 2.8", "set type 2 diameter 2",
                            "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
                            "timestep 0.0001", "fix 2 all viscous 1.88496 scale 1 1.4",
-                           "run 1000000", "log create.log", "write_data data.file"}) {
+                           "run 1000000", "log create.log append", "write_data data.file"}) {
     EXPECT_TRUE(has(create, line)) << line;
   }
   for (const char* line :
@@ -174,7 +177,7 @@ TEST(Render, SeedNumbersLineByLine) {
         "pair_coeff * * granular hooke 10000 0 tangential linear_history 7000 0 0.1",
         "compute str all pressure NULL pair", "newton off",
         "comm_modify mode single vel yes", "timestep 0.0001",
-        "fix 2 all deform 1 xy erate 0.001 remap v", "run 30000000", "log run.log",
+        "fix 2 all deform 1 xy erate 0.001 remap v", "run 30000000", "log run.log append",
         "read_data data.file"}) {
     EXPECT_TRUE(has(run, line)) << line;
   }

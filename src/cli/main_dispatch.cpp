@@ -1,15 +1,104 @@
+// The command line. Each command lives in its own file; this one declares the options and
+// maps errors to exit statuses: 0 success, 1 some points failed, 2 invalid input.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <cstring>
+#include <exception>
 
+#include "build_info.h"
 #include "cli/commands.h"
 #include "lammps/lammps_session.h"
+#include "spec/input_error.h"
 
 namespace rheo::cli {
+
 int main(int argc, char** argv) {
   // `lmp` and `worker` take LAMMPS-style arguments verbatim, so they bypass CLI11.
   if (argc >= 2 && std::strcmp(argv[1], "lmp") == 0) return lmp_main(argc - 1, argv + 1);
   if (argc >= 2 && std::strcmp(argv[1], "worker") == 0) return worker_main(argc - 1, argv + 1);
-  std::puts("rheo-campaign: not yet");
+
+  CLI::App app{"rheo-campaign: a virtual rheometer for dense suspensions, on LAMMPS"};
+  app.set_version_flag("--version", fmt::format("rheo-campaign {} ({})", kToolVersion,
+                                                kGitRevision));
+  app.require_subcommand(1);
+
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "run every pending point of a campaign spec");
+  run_cmd->add_option("spec", run.spec_path, "campaign spec (JSON)")->required();
+  run_cmd->add_option("--db", run.db_path, "SQLite results database")
+      ->default_val("rheo-campaign.db");
+  run_cmd->add_option("--jobs", run.jobs, "points run at once, one worker process each")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  run_cmd->add_option("--ranks-per-point", run.ranks_per_point,
+                      "MPI ranks of each point (domain decomposition via mpirun)")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  run_cmd->add_option("--task", run.task, "this task's index (array jobs)")->default_val(0);
+  run_cmd->add_option("--of", run.task_count, "number of tasks sharing the campaign")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--quiet", run.quiet, "no progress lines");
+
+  RenderArgs render;
+  auto* render_cmd = app.add_subcommand("render", "write the LAMMPS inputs of every point");
+  render_cmd->add_option("spec", render.spec_path, "campaign spec (JSON)")->required();
+  render_cmd->add_option("--out", render.out_dir, "output folder, one sub-folder per point")
+      ->required();
+
+  QueryArgs query;
+  auto* query_cmd = app.add_subcommand("query", "read-only SQL on the results database");
+  query_cmd->add_option("--db", query.db_path, "SQLite results database")->required();
+  query_cmd->add_option("--sql", query.sql, "a SELECT statement")
+      ->default_val("SELECT * FROM results");
+  query_cmd->add_option("--format", query.format, "table, csv or json")
+      ->default_val("table")->check(CLI::IsMember({"table", "csv", "json"}));
+
+  StatusArgs status;
+  auto* status_cmd = app.add_subcommand("status", "points per status, failures and flags");
+  status_cmd->add_option("--db", status.db_path, "SQLite results database")->required();
+  status_cmd->add_option("--campaign", status.campaign, "only this campaign");
+
+  FlowCurveArgs flow;
+  auto* flow_cmd = app.add_subcommand("flow-curve", "eta_r(phi) with errors, fits and plots");
+  flow_cmd->add_option("--db", flow.db_path, "SQLite results database")->required();
+  flow_cmd->add_option("--campaign", flow.campaign, "only this campaign");
+  flow_cmd->add_option("--where", flow.where, "extra SQL condition on the results view");
+  flow_cmd->add_option("--fit", flow.fit, "maron-pierce, free or boyer")
+      ->default_val("maron-pierce")->check(CLI::IsMember({"maron-pierce", "free", "boyer"}));
+  flow_cmd->add_option("--plot", flow.plot, "figure file (.png or .svg)");
+  flow_cmd->add_option("--csv", flow.csv, "write the table as CSV");
+  flow_cmd->add_flag("--json", flow.json, "print JSON instead of a table");
+  flow_cmd->add_flag("--include-flagged", flow.include_flagged,
+                     "fit flagged points too");
+
+  SeriesArgs series;
+  auto* series_cmd = app.add_subcommand("series", "eta_r against strain for one point");
+  series_cmd->add_option("--db", series.db_path, "SQLite results database")->required();
+  series_cmd->add_option("--point", series.point_hash, "point hash")->required();
+  series_cmd->add_option("--plot", series.plot, "figure file (.png or .svg)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*render_cmd) return render_command(render);
+    if (*query_cmd) return query_command(query);
+    if (*status_cmd) return status_command(status);
+    if (*flow_cmd) return flow_curve_command(flow);
+    if (*series_cmd) return series_command(series);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "rheo-campaign: invalid input: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rheo-campaign: error: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }
+
 }  // namespace rheo::cli

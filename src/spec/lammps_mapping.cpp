@@ -66,10 +66,12 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   }
 
   // The creation stage has no lubrication; its step only has to resolve the contact of
-  // the lightest (small-small) pair, and never exceeds the shear run's step.
+  // the lightest (small-small) pair. An explicit timestep is also used for creation (as
+  // in the seed) when it is smaller; "auto" does not inherit the lubrication-bound step.
   const double small_mass = s.density * 4.0 / 3.0 * kPi * std::pow(a, 3);
   const double small_pair_contact = contact_time(small_mass / 2, s.k_n);
-  s.create_timestep = std::min(s.timestep, small_pair_contact / 50);
+  s.create_timestep = point.timestep ? std::min(s.timestep, small_pair_contact / 50)
+                                     : small_pair_contact / 50;
   s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
   s.create_thermo_every = std::max<std::int64_t>(
       1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));

@@ -1,0 +1,263 @@
+#include "run/campaign_runner.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "build_info.h"
+#include "render/input_renderer.h"
+#include "run/log_parser.h"
+#include "run/run_summary.h"
+#include "run/worker_process.h"
+#include "spec/lammps_mapping.h"
+#include "spec/point_hash.h"
+#include "store/results_store.h"
+
+namespace fs = std::filesystem;
+
+namespace rheo {
+
+namespace {
+
+std::atomic<int> g_stop_signal{0};
+extern "C" void request_stop(int signal) { g_stop_signal = signal; }
+
+using Clock = std::chrono::steady_clock;
+
+struct ActiveWorker {
+  PointRecord record;
+  std::int64_t run_id = 0;
+  std::size_t ordinal = 0;  // 1-based position among the points this run started
+  fs::path dir;
+  WorkerProcess process;
+  Clock::time_point started;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Why a worker failed, in the words of LAMMPS when it left any.
+std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
+  for (const char* log : {kRunLogFile, kCreateLogFile}) {
+    const auto parsed = parse_lammps_log(read_file(dir / log));
+    if (parsed.error) {
+      std::string text = fmt::format("{} ({})", parsed.error->text, log);
+      if (!parsed.error->last_command.empty())
+        text += fmt::format("; last command: {}", parsed.error->last_command);
+      return text;
+    }
+  }
+  std::string tail = read_file(dir / "worker.out");
+  if (tail.size() > 2000) tail = tail.substr(tail.size() - 2000);
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' ')) tail.pop_back();
+  if (!exit.exited_normally || exit.exit_code != 0) {
+    return tail.empty() ? fmt::format("worker {}", exit.describe())
+                        : fmt::format("worker {}: {}", exit.describe(), tail);
+  }
+  return "worker exited cleanly but the shear run's log is incomplete";
+}
+
+std::string version_from_line(const std::string& line) {
+  // "LAMMPS (29 Sep 2021 - Update 2)" -> "29 Sep 2021 - Update 2"
+  const auto open = line.find('(');
+  const auto close = line.rfind(')');
+  if (open == std::string::npos || close == std::string::npos || close <= open) return line;
+  return line.substr(open + 1, close - open - 1);
+}
+
+// The strain a running point has reached, from the flushed thermo rows of run.log.
+std::optional<double> strain_reached(const ActiveWorker& w) {
+  std::error_code ec;
+  if (!fs::exists(w.dir / kRunLogFile, ec)) return std::nullopt;
+  const auto parsed = parse_lammps_log(read_file(w.dir / kRunLogFile));
+  if (parsed.blocks.empty() || parsed.blocks.back().rows.empty()) return 0.0;
+  const auto& block = parsed.blocks.back();
+  const auto step = block.column_index("Step");
+  if (!step) return std::nullopt;
+  const double steps_done = block.rows.back()[*step] - block.rows.front()[*step];
+  return steps_done * w.record.settings.timestep * w.record.settings.shear_rate;
+}
+
+}  // namespace
+
+std::string work_root_for(const std::string& db_path) {
+  fs::path path(db_path);
+  return (path.parent_path() / (path.stem().string() + ".runs")).string();
+}
+
+CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spec_json,
+                                const CampaignRunOptions& options) {
+  CampaignRunSummary summary;
+  ResultsStore store = ResultsStore::open(options.db_path);
+
+  std::vector<PointRecord> records;
+  for (const auto& point : spec.points())
+    records.push_back({point_hash(point), canonical_point_json(point), point,
+                       map_to_lammps(point)});
+  summary.points = records.size();
+  const std::int64_t campaign_id = store.upsert_campaign(spec.name, spec_json);
+  store.add_points(campaign_id, records);
+
+  // This task's share of the campaign: a fixed partition of the spec's point order, so
+  // every task of an array computes the same split without talking to the others.
+  std::vector<const PointRecord*> share;
+  const auto to_run = store.points_to_run(campaign_id);
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    if (static_cast<int>(k % options.task_count) != options.task) continue;
+    if (std::find(to_run.begin(), to_run.end(), records[k].hash) == to_run.end()) {
+      ++summary.already_done;
+      continue;
+    }
+    share.push_back(&records[k]);
+  }
+  if (options.show_progress)
+    fmt::print("campaign '{}': {} points, {} already done or running elsewhere, {} to run "
+               "here ({} at once)\n",
+               spec.name, records.size(), summary.already_done, share.size(), options.jobs);
+  std::fflush(stdout);
+
+  const fs::path work_root = work_root_for(options.db_path);
+  auto old_int = std::signal(SIGINT, request_stop);
+  auto old_term = std::signal(SIGTERM, request_stop);
+  g_stop_signal = 0;
+
+  std::vector<ActiveWorker> active;
+  std::size_t next = 0;
+  std::size_t started = 0;
+  auto last_progress = Clock::now();
+
+  auto finish = [&](ActiveWorker& w, const WorkerExit& exit) {
+    const double wall =
+        std::chrono::duration<double>(Clock::now() - w.started).count();
+    const auto run_log = parse_lammps_log(read_file(w.dir / kRunLogFile));
+    const bool complete = exit.exited_normally && exit.exit_code == 0 &&
+                          !run_log.blocks.empty() && run_log.blocks.back().complete() &&
+                          !run_log.error;
+    std::string outcome;
+    if (complete) {
+      try {
+        const auto series = stress_series_from_log(run_log);
+        const auto result = summarise_run(series, w.record.point, w.record.settings);
+        RunCompletion completion;
+        completion.steps = run_log.blocks.back().loop->steps;
+        completion.wall_seconds = wall;
+        completion.lammps_version = version_from_line(run_log.version_line);
+        store.finish_run(w.run_id, series, result, completion);
+        ++summary.done;
+        outcome = result.eta_r ? fmt::format("done, eta_r = {:.4g} +- {:.2g}", *result.eta_r,
+                                             result.eta_r_err.value_or(NAN))
+                               : "done, eta_r undefined";
+        if (!result.quality_flags.empty()) outcome += " [" + result.quality_flags + "]";
+      } catch (const std::exception& e) {
+        store.fail_run(w.run_id, fmt::format("could not store the run: {}", e.what()));
+        ++summary.failed;
+        outcome = fmt::format("FAILED: could not store the run: {}", e.what());
+      }
+    } else {
+      const std::string reason = failure_reason(w.dir, exit);
+      store.fail_run(w.run_id, reason);
+      ++summary.failed;
+      outcome = "FAILED: " + reason;
+    }
+    if (options.show_progress)
+      fmt::print("[{}/{}] {} phi={:g} ({:.0f} s): {}\n", w.ordinal, share.size(),
+                 w.record.hash, w.record.point.phi, wall, outcome);
+    std::fflush(stdout);
+  };
+
+  while ((next < share.size() || !active.empty())) {
+    if (g_stop_signal != 0) {
+      for (auto& w : active) {
+        w.process.kill_now();
+        w.process.wait();
+        store.fail_run(w.run_id, fmt::format("interrupted by signal {} after {:.0f} s",
+                                             g_stop_signal.load(),
+                                             std::chrono::duration<double>(
+                                                 Clock::now() - w.started).count()));
+        ++summary.failed;
+      }
+      active.clear();
+      summary.interrupted = true;
+      break;
+    }
+
+    while (next < share.size() && static_cast<int>(active.size()) < options.jobs) {
+      const PointRecord& record = *share[next++];
+      const fs::path dir = work_root / record.hash;
+      RunStart start;
+      start.point_hash = record.hash;
+      start.campaign_id = campaign_id;
+      start.workdir = dir.string();
+      start.tool_version = kToolVersion;
+      start.git_revision = kGitRevision;
+      const auto run_id = store.begin_run(start);
+      if (!run_id) {  // done or taken by a live orchestrator since we listed it
+        ++summary.already_done;
+        continue;
+      }
+      // A retried point starts from a clean folder: stale logs must not be read as its own.
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+      fs::create_directories(dir);
+      render_point_inputs(options.template_dir, record.settings, record.point, dir.string());
+      std::ofstream(dir / "point.json") << record.json << "\n";
+      auto process = WorkerProcess::start(
+          worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
+          (dir / "worker.out").string());
+      active.push_back({record, *run_id, ++started, dir, process, Clock::now()});
+      if (options.show_progress)
+        fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started,
+                   share.size(), record.hash, record.point.phi,
+                   record.settings.n_large + record.settings.n_small,
+                   record.settings.run_steps);
+      std::fflush(stdout);
+    }
+
+    for (std::size_t i = 0; i < active.size();) {
+      if (auto exit = active[i].process.poll()) {
+        finish(active[i], *exit);
+        active.erase(active.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
+
+    if (options.show_progress && !active.empty() &&
+        Clock::now() - last_progress >
+            std::chrono::duration<double>(options.progress_interval_seconds)) {
+      last_progress = Clock::now();
+      for (const auto& w : active) {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - w.started).count();
+        const auto strain = strain_reached(w);
+        if (!strain) {
+          fmt::print("[{}/{}] {} phi={:g}: creating packing ({:.0f} s)\n", w.ordinal,
+                     share.size(), w.record.hash, w.record.point.phi, elapsed);
+        } else {
+          fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g} ({:.0f} s)\n", w.ordinal,
+                     share.size(), w.record.hash, w.record.point.phi, *strain,
+                     w.record.point.strain, elapsed);
+        }
+      }
+      std::fflush(stdout);
+    }
+    if (!active.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  return summary;
+}
+
+}  // namespace rheo

@@ -1,0 +1,38 @@
+#pragma once
+// Runs the pending points of a campaign: renders each point's inputs into its own folder,
+// starts a worker process per point (up to `jobs` at once), follows their progress from the
+// LAMMPS logs, and stores each outcome, done or failed, as the worker ends.
+#include <cstddef>
+#include <string>
+
+#include "spec/campaign_spec.h"
+
+namespace rheo {
+
+struct CampaignRunOptions {
+  std::string db_path;
+  std::string template_dir;
+  std::string worker_executable;  // this binary; its `worker` subcommand runs a point
+  int jobs = 1;                   // points at once
+  int ranks_per_point = 1;        // > 1: each worker runs under mpirun -np ranks
+  int task = 0;                   // this task takes points k with k % task_count == task
+  int task_count = 1;
+  bool show_progress = true;
+  double progress_interval_seconds = 10;
+};
+
+struct CampaignRunSummary {
+  std::size_t points = 0;         // points of the campaign (all tasks)
+  std::size_t already_done = 0;   // skipped: done before this run (or by another task)
+  std::size_t done = 0;           // finished by this run
+  std::size_t failed = 0;         // failed in this run
+  bool interrupted = false;       // SIGINT/SIGTERM: running points were recorded as failed
+};
+
+// Folder holding one folder per point for a database: "<db without extension>.runs".
+std::string work_root_for(const std::string& db_path);
+
+CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spec_json,
+                                const CampaignRunOptions& options);
+
+}  // namespace rheo

@@ -1,0 +1,45 @@
+#pragma once
+// A child process running `rheo-campaign worker DIR` (optionally under mpirun). LAMMPS
+// exits its process on any error, so each point gets its own: a failed point ends only
+// its worker, and the orchestrator reads why from the exit status and the LAMMPS log.
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rheo {
+
+struct WorkerExit {
+  bool exited_normally = false;  // exit() rather than a signal
+  int exit_code = 0;
+  int signal = 0;
+  std::string describe() const;  // "exit status 1", "killed by signal 9 (Killed)"
+};
+
+class WorkerProcess {
+ public:
+  // Starts `command...` with stdout/stderr appended to output_file (worker.out).
+  static WorkerProcess start(const std::vector<std::string>& command,
+                             const std::string& output_file);
+  pid_t pid() const { return pid_; }
+  // Non-blocking: the exit once the process has ended, nothing while it runs.
+  std::optional<WorkerExit> poll();
+  WorkerExit wait();
+  void kill_now();
+
+ private:
+  explicit WorkerProcess(pid_t pid) : pid_(pid) {}
+  static WorkerExit decode(int status);
+  pid_t pid_;
+};
+
+// The command that runs one point: this executable's `worker` subcommand, under mpirun
+// when the point uses more than one rank.
+std::vector<std::string> worker_command(const std::string& self_executable,
+                                        const std::string& point_dir, int ranks);
+
+// Absolute path of the running executable (/proc/self/exe).
+std::string self_executable_path();
+
+}  // namespace rheo
