@@ -39,6 +39,9 @@ struct ActiveWorker {
   fs::path dir;
   WorkerProcess process;
   Clock::time_point started;
+  // Last progress reading, for the step rate between two readings.
+  double last_steps = 0;
+  Clock::time_point last_reading;
 };
 
 std::string read_file(const fs::path& path) {
@@ -77,8 +80,9 @@ std::string version_from_line(const std::string& line) {
   return line.substr(open + 1, close - open - 1);
 }
 
-// The strain a running point has reached, from the flushed thermo rows of run.log.
-std::optional<double> strain_reached(const ActiveWorker& w) {
+// Shear steps a running point has done, from the flushed thermo rows of run.log; empty
+// while the packing is being created.
+std::optional<double> shear_steps_done(const ActiveWorker& w) {
   std::error_code ec;
   if (!fs::exists(w.dir / kRunLogFile, ec)) return std::nullopt;
   const auto parsed = parse_lammps_log(read_file(w.dir / kRunLogFile));
@@ -86,8 +90,7 @@ std::optional<double> strain_reached(const ActiveWorker& w) {
   const auto& block = parsed.blocks.back();
   const auto step = block.column_index("Step");
   if (!step) return std::nullopt;
-  const double steps_done = block.rows.back()[*step] - block.rows.front()[*step];
-  return steps_done * w.record.settings.timestep * w.record.settings.shear_rate;
+  return block.rows.back()[*step] - block.rows.front()[*step];
 }
 
 }  // namespace
@@ -216,7 +219,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       auto process = WorkerProcess::start(
           worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
           (dir / "worker.out").string());
-      active.push_back({record, *run_id, ++started, dir, process, Clock::now()});
+      active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now()});
       if (options.show_progress)
         fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started,
                    share.size(), record.hash, record.point.phi,
@@ -238,17 +241,27 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         Clock::now() - last_progress >
             std::chrono::duration<double>(options.progress_interval_seconds)) {
       last_progress = Clock::now();
-      for (const auto& w : active) {
-        const double elapsed = std::chrono::duration<double>(Clock::now() - w.started).count();
-        const auto strain = strain_reached(w);
-        if (!strain) {
+      for (auto& w : active) {
+        const auto now = Clock::now();
+        const double elapsed = std::chrono::duration<double>(now - w.started).count();
+        const auto steps = shear_steps_done(w);
+        if (!steps) {
           fmt::print("[{}/{}] {} phi={:g}: creating packing ({:.0f} s)\n", w.ordinal,
                      share.size(), w.record.hash, w.record.point.phi, elapsed);
-        } else {
-          fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g} ({:.0f} s)\n", w.ordinal,
-                     share.size(), w.record.hash, w.record.point.phi, *strain,
-                     w.record.point.strain, elapsed);
+          continue;
         }
+        // The first reading after creation has no earlier one to take a rate from.
+        std::string rate = "rate pending";
+        if (w.last_steps > 0) {
+          const double since = std::chrono::duration<double>(now - w.last_reading).count();
+          rate = fmt::format("{:.0f} steps/s", (*steps - w.last_steps) / since);
+        }
+        const auto& s = w.record.settings;
+        fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}, {} ({:.0f} s)\n", w.ordinal,
+                   share.size(), w.record.hash, w.record.point.phi,
+                   *steps * s.timestep * s.shear_rate, w.record.point.strain, rate, elapsed);
+        w.last_steps = *steps;
+        w.last_reading = now;
       }
       std::fflush(stdout);
     }
