@@ -1,0 +1,321 @@
+// pair_style lubricate/bmpoly inside real LAMMPS instances: many-sphere properties, the
+// dilute stress against the Einstein stresslet sum, the equal-radius cross-check against
+// upstream pair lubricate, and the refusals (run as `rheo-campaign lmp` subprocesses,
+// since any LAMMPS error ends the process). 1 vs 2 MPI ranks: tests/cli/test_bmpoly_mpi.sh.
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "compute.h"
+#include "input.h"
+#include "lammps.h"
+#include "lammps/register_styles.h"
+#include "modify.h"
+
+namespace {
+using LAMMPS_NS::LAMMPS;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Lmp {
+  LAMMPS* lmp;
+  Lmp() {
+    const char* args[] = {"test", "-log", "none", "-screen", "none", "-nocite"};
+    lmp = new LAMMPS(6, const_cast<char**>(args), MPI_COMM_WORLD);
+    rheo::register_styles(lmp);
+  }
+  ~Lmp() { delete lmp; }
+  void cmd(const std::string& line) { lmp->input->one(line.c_str()); }
+  void cmds(const std::vector<std::string>& lines) {
+    for (const auto& l : lines) cmd(l);
+  }
+};
+
+// Per-atom force and torque by atom id.
+using Loads = std::map<int, std::array<double, 6>>;
+Loads loads_of(LAMMPS* lmp) {
+  Loads out;
+  auto* atom = lmp->atom;
+  for (int i = 0; i < atom->nlocal; i++)
+    out[atom->tag[i]] = {atom->f[i][0],      atom->f[i][1],      atom->f[i][2],
+                         atom->torque[i][0], atom->torque[i][1], atom->torque[i][2]};
+  return out;
+}
+double max_abs(const Loads& l) {
+  double m = 0;
+  for (const auto& [id, v] : l)
+    for (double c : v) m = std::max(m, std::abs(c));
+  return m;
+}
+double max_difference(const Loads& a, const Loads& b, int first = 0, int last = 6) {
+  double m = 0;
+  for (const auto& [id, v] : a)
+    for (int k = first; k < last; k++) m = std::max(m, std::abs(v[k] - b.at(id)[k]));
+  return m;
+}
+
+// A relaxed bidisperse packing (radii 1.4 and 1, 100 + 100, phi = 0.5 as the seed),
+// written once per test process to a data file.
+const std::string& packing_file() {
+  static std::string path;
+  if (!path.empty()) return path;
+  path = "/tmp/rheo_test_bmpoly_packing_" + std::to_string(getpid()) + ".data";
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "boundary p p p",
+          "region reg prism 0 14.6381 0 14.6381 0 14.6381 0 0 0 units box", "create_box 2 reg",
+          "create_atoms 1 random 100 123456 NULL", "create_atoms 2 random 100 123457 NULL",
+          "set type 1 diameter 2.8", "set type 2 diameter 2", "set type 1 density 1",
+          "set type 2 density 1", "pair_style granular",
+          "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
+          "timestep 0.001", "fix 1 all nve/sphere", "fix 2 all viscous 1.88496 scale 1 1.4",
+          "run 3000", "write_data " + path});
+  return path;
+}
+
+// Random velocities and spins (deterministic in the atom id), so every pair term is on.
+void set_random_motion(LAMMPS* lmp) {
+  auto* atom = lmp->atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    std::mt19937 rng(1000 + atom->tag[i]);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    for (int k = 0; k < 3; k++) atom->v[i][k] = u(rng);
+    for (int k = 0; k < 3; k++) atom->omega[i][k] = u(rng);
+  }
+}
+
+// Loads of the packing after `run 0` with the given newton setting and pair lines.
+Loads packing_loads(const std::string& newton, const std::vector<std::string>& pair_lines) {
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton " + newton,
+          "read_data " + packing_file()});
+  l.cmds(pair_lines);
+  set_random_motion(l.lmp);
+  l.cmds({"timestep 0.0001", "fix 1 all nve/sphere", "run 0"});
+  return loads_of(l.lmp);
+}
+
+const std::vector<std::string> kLubricationOnly = {
+    "pair_style lubricate/bmpoly 0.1 1 0 0.001 0.05 1 0", "pair_coeff * *"};
+const std::vector<std::string> kGranularFirst = {
+    "pair_style hybrid/overlay granular lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0",
+    "pair_coeff * * granular hooke 10000 0 tangential linear_history 7000 0 0.1",
+    "pair_coeff * * lubricate/bmpoly"};
+const std::vector<std::string> kGranularLast = {
+    "pair_style hybrid/overlay lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0 granular",
+    "pair_coeff * * lubricate/bmpoly",
+    "pair_coeff * * granular hooke 10000 0 tangential linear_history 7000 0 0.1"};
+
+TEST(PairLubricateBmpoly, PackingTotalPairForceIsZero) {
+  // Pair terms only (no drag): every pair adds F and -F, so the sum vanishes up to the
+  // round-off of adding O(max |F|) numbers: 1e-12 max |F|.
+  const Loads l = packing_loads("off", kLubricationOnly);
+  ASSERT_EQ(l.size(), 200u);
+  double sum[3] = {0, 0, 0};
+  for (const auto& [id, v] : l)
+    for (int k = 0; k < 3; k++) sum[k] += v[k];
+  const double scale = max_abs(l);
+  ASSERT_GT(scale, 1e-4);    // the pair terms are really on
+  for (double s : sum) EXPECT_LT(std::abs(s), 1e-12 * scale);
+}
+
+TEST(PairLubricateBmpoly, SameForcesWhateverOrderInHybridOverlay) {
+  // Same terms summed in another order: equal to round-off (1e-12 of max |F|).
+  const Loads first = packing_loads("off", kGranularFirst);
+  const Loads last = packing_loads("off", kGranularLast);
+  EXPECT_LT(max_difference(first, last), 1e-12 * max_abs(first));
+}
+
+TEST(PairLubricateBmpoly, NewtonOnAndOffGiveSameForces) {
+  const Loads off = packing_loads("off", kGranularFirst);
+  const Loads on = packing_loads("on", kGranularFirst);
+  EXPECT_LT(max_difference(off, on), 1e-12 * max_abs(off));
+  const Loads lub_off = packing_loads("off", kLubricationOnly);
+  const Loads lub_on = packing_loads("on", kLubricationOnly);
+  EXPECT_LT(max_difference(lub_off, lub_on), 1e-12 * max_abs(lub_off));
+}
+
+TEST(PairLubricateBmpoly, DiluteStressIsEinsteinStressletSum) {
+  // 40 spheres of radius 1 in a box of side 40 (phi = 0.0026), placed on a lattice so that
+  // no gap is below h_cut: the pair virial is then exactly the stresslet sum,
+  // P_xy = -(20/3) pi eta a^3 N E_xy / V = -2.5 phi eta gammadot. Round-off only: 1e-10.
+  // The particles start on u_inf and rotate with omega_inf, and flagHI = 1 is on.
+  Lmp l;
+  const double side = 40, eta = 0.1, rate = 1e-3;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+          "boundary p p p", "region reg prism 0 40 0 40 0 40 0 0 0 units box",
+          "create_box 1 reg", "lattice sc 0.001 origin 0.25 0.25 0.25",
+          "create_atoms 1 region reg", "set type 1 diameter 2", "set type 1 density 1",
+          "variable vx atom " + std::to_string(rate) + "*y",
+          "velocity all set v_vx 0 0", "set type 1 omega 0 0 " + std::to_string(-rate / 2),
+          "pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0", "pair_coeff * *",
+          "compute str all pressure NULL pair",
+          "thermo_style custom step c_str[1] c_str[2] c_str[3] c_str[4] c_str[5] c_str[6]",
+          "thermo 1", "timestep 0.0001", "fix 1 all nve/sphere",
+          "fix 2 all deform 1 xy erate " + std::to_string(rate) + " remap v", "run 2"});
+  const int n = static_cast<int>(l.lmp->atom->natoms);
+  ASSERT_EQ(n, 64);
+  auto* c = l.lmp->modify->compute[l.lmp->modify->find_compute("str")];
+  c->compute_vector();
+  const double phi = n * 4.0 / 3.0 * kPi / (side * side * side);
+  EXPECT_NEAR(-c->vector[3] / (eta * rate), 2.5 * phi, 1e-10 * 2.5 * phi);
+  EXPECT_NEAR(c->vector[0], 0, 1e-15);
+  EXPECT_NEAR(c->vector[4], 0, 1e-15);
+}
+
+TEST(PairLubricateBmpoly, DiluteRandomSuspensionNearEinstein) {
+  // A dilute random suspension (phi = 0.02, bidisperse, relaxed): besides the stresslet
+  // sum, pairs closer than h_cut add lubrication stress, O(phi^2) relative. At phi = 0.02
+  // the pair part is bounded here by 5 % of the Einstein term (it is 0 when no pair is
+  // closer than h_cut), so -P_xy/(eta gammadot) must lie in [2.5 phi, 1.05 * 2.5 phi]
+  // up to the relaxation's random pair velocities (no shear-induced structure at strain
+  // 1e-6).
+  Lmp l;
+  const double side = 30, eta = 0.1, rate = 1e-3;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+          "boundary p p p", "region reg prism 0 30 0 30 0 30 0 0 0 units box",
+          "create_box 2 reg", "create_atoms 1 random 40 4242 NULL",
+          "create_atoms 2 random 40 4343 NULL", "set type 1 diameter 2.8",
+          "set type 2 diameter 2", "set type 1 density 1", "set type 2 density 1",
+          "pair_style granular",
+          "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
+          "timestep 0.001", "fix 1 all nve/sphere", "fix 2 all viscous 1.88496 scale 1 1.4",
+          "run 500", "unfix 2", "velocity all set 0 0 0", "set group all omega 0 0 0",
+          "variable vx atom " + std::to_string(rate) + "*y", "velocity all set v_vx 0 0",
+          "set group all omega 0 0 " + std::to_string(-rate / 2),
+          "pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0", "pair_coeff * *",
+          "compute str all pressure NULL pair",
+          "thermo_style custom step c_str[1] c_str[2] c_str[3] c_str[4] c_str[5] c_str[6]",
+          "thermo 1", "timestep 0.0001", "fix 3 all deform 1 xy erate " +
+          std::to_string(rate) + " remap v", "run 1"});
+  auto* c = l.lmp->modify->compute[l.lmp->modify->find_compute("str")];
+  c->compute_vector();
+  const double volume = 40 * 4.0 / 3.0 * kPi * (1.4 * 1.4 * 1.4 + 1.0);
+  const double phi = volume / (side * side * side);
+  const double eta_r = -c->vector[3] / (eta * rate);
+  EXPECT_GE(eta_r, 2.5 * phi * (1 - 1e-6));
+  EXPECT_LE(eta_r, 1.05 * 2.5 * phi);
+}
+
+TEST(PairLubricateBmpoly, EqualRadiiAgreeWithUpstreamLubricate) {
+  // Equal radii (all 1), no box deformation. Upstream `pair lubricate` with centre-to-
+  // centre cutinner 2.001, cutoff 2.05 covers the same gaps as h_min 0.001, h_cut 0.05.
+  // Its squeeze (1/(4 xi) + 9/40 ln), shear (1/6 ln) and shear-rotation terms (through
+  // the surface velocities) equal ours for beta = 1, and so does the drag: forces agree
+  // to round-off. Torques differ by design in the differential rotation resistance
+  // (upstream a_pu = 8 pi eta a^3 (3/160) ln on omega_i - omega_j; ours Jeffrey & Onishi's
+  // Y^C_11, Y^C_12: docs/physics.md): with one common spin for all particles that term
+  // vanishes and torques agree too.
+  auto run = [](const std::string& pair, const std::string& coeff, bool common_spin) {
+    Lmp l;
+    l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+            "read_data " + packing_file(), "set group all diameter 2"});
+    l.cmds({pair, coeff});
+    set_random_motion(l.lmp);
+    if (common_spin)
+      for (int i = 0; i < l.lmp->atom->nlocal; i++) {
+        l.lmp->atom->omega[i][0] = 0.003;
+        l.lmp->atom->omega[i][1] = -0.007;
+        l.lmp->atom->omega[i][2] = 0.002;
+      }
+    l.cmds({"timestep 0.0001", "fix 1 all nve/sphere", "run 0"});
+    return loads_of(l.lmp);
+  };
+  const std::string ours = "pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0";
+  const std::string upstream = "pair_style lubricate 0.1 1 1 2.001 2.05 1 0";
+  for (bool common : {false, true}) {
+    const Loads a = run(ours, "pair_coeff * *", common);
+    const Loads b = run(upstream, "pair_coeff * *", common);
+    const double scale = max_abs(a);
+    ASSERT_GT(scale, 1e-4);
+    EXPECT_LT(max_difference(a, b, 0, 3), 1e-10 * scale) << "forces, common spin " << common;
+    if (common) EXPECT_LT(max_difference(a, b, 3, 6), 1e-10 * scale) << "torques";
+    else EXPECT_GT(max_difference(a, b, 3, 6), 1e-6 * scale) << "torques differ by design";
+  }
+}
+
+// ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
+
+std::string binary() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string self(buf, n > 0 ? n : 0);
+  return self.substr(0, self.rfind('/')) + "/rheo-campaign";
+}
+
+// Runs `rheo-campaign lmp` on the input; returns the exit status, output in *text.
+int run_lmp(const std::string& input, std::string* text) {
+  const std::string dir = "/tmp/rheo_test_bmpoly_" + std::to_string(getpid());
+  const std::string in = dir + ".in";
+  std::ofstream(in) << input;
+  const std::string command = binary() + " lmp -in " + in + " -log none -nocite 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  char buf[512];
+  text->clear();
+  while (fgets(buf, sizeof(buf), pipe)) *text += buf;
+  const int status = pclose(pipe);
+  std::remove(in.c_str());
+  return status;
+}
+
+std::string scene(const std::string& comm, const std::string& pair_args,
+                  const std::string& deform) {
+  return "atom_style sphere\n" + comm +
+         "\nboundary p p p\nregion reg prism 0 10 0 10 0 10 0 0 0 units box\n"
+         "create_box 1 reg\ncreate_atoms 1 single 5 5 5\nset type 1 diameter 2\n"
+         "pair_style lubricate/bmpoly " + pair_args + "\npair_coeff * *\n"
+         "fix 1 all nve/sphere\n" + deform + "\nrun 1\n";
+}
+
+TEST(PairLubricateBmpolyRefusals, BinaryRunsTheScene) {
+  std::string out;
+  EXPECT_EQ(run_lmp(scene("comm_modify vel yes", "0.1 1 1 0.001 0.05 1 0",
+                          "fix 2 all deform 1 xy erate 0.001 remap v"), &out), 0) << out;
+}
+
+TEST(PairLubricateBmpolyRefusals, FlagVFIsRefused) {
+  std::string out;
+  EXPECT_NE(run_lmp(scene("comm_modify vel yes", "0.1 1 1 0.001 0.05 1 1", ""), &out), 0);
+  EXPECT_NE(out.find("ERROR: pair_style lubricate/bmpoly flagVF = 1 is not supported"),
+            std::string::npos) << out;
+}
+
+TEST(PairLubricateBmpolyRefusals, RemapXIsRefused) {
+  std::string out;
+  EXPECT_NE(run_lmp(scene("comm_modify vel yes", "0.1 1 1 0.001 0.05 1 0",
+                          "fix 2 all deform 1 xy erate 0.001 remap x"), &out), 0);
+  EXPECT_NE(out.find("ERROR: Pair lubricate/bmpoly requires fix deform with remap v"),
+            std::string::npos) << out;
+}
+
+TEST(PairLubricateBmpolyRefusals, GhostVelocitiesAreRequired) {
+  std::string out;
+  EXPECT_NE(run_lmp(scene("", "0.1 1 1 0.001 0.05 1 0", ""), &out), 0);
+  EXPECT_NE(out.find("ERROR: Pair lubricate/bmpoly requires ghost atoms store velocity"),
+            std::string::npos) << out;
+}
+
+TEST(PairLubricateBmpolyRefusals, BadArgumentsAreRefused) {
+  std::string out;
+  EXPECT_NE(run_lmp(scene("comm_modify vel yes", "0.1 1 1 0.05 0.001 1 0", ""), &out), 0);
+  EXPECT_NE(out.find("must exceed h_min"), std::string::npos) << out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int result = RUN_ALL_TESTS();
+  std::remove(("/tmp/rheo_test_bmpoly_packing_" + std::to_string(getpid()) + ".data").c_str());
+  MPI_Finalize();
+  return result;
+}
