@@ -199,8 +199,17 @@ TEST(SteadyState, BadInput) {
   EXPECT_TRUE(std::isnan(e.mean));
   const SteadyStateEstimate none = estimate_steady_state({}, {});
   EXPECT_TRUE(none.no_plateau);
-  const std::vector<double> short_strain = {0, 0.1, 0.2};
-  EXPECT_TRUE(estimate_steady_state(short_strain, {1, 2, 3}).no_plateau);  // ends before 1
+  // Ends before the minimum strain 1: flagged, but the second half still gives a number.
+  std::vector<double> short_strain, short_y;
+  for (int i = 0; i < 100; ++i) {
+    short_strain.push_back(0.001 * i);
+    short_y.push_back(i < 50 ? 0.0 : 2.0);
+  }
+  const SteadyStateEstimate brief = estimate_steady_state(short_strain, short_y);
+  EXPECT_TRUE(brief.no_plateau);
+  EXPECT_NE(brief.no_plateau_reason.find("minimum transient"), std::string::npos);
+  EXPECT_EQ(brief.cut_index, 50u);
+  EXPECT_DOUBLE_EQ(brief.mean, 2.0);
 }
 
 }  // namespace

@@ -242,9 +242,26 @@ void plot_strain_series(const std::vector<double>& strain, const std::vector<dou
                          "lw 2 lc rgb '{1}' back\n", ss.cut_strain, kGrey);
   }
   if (ss.no_plateau) {
-    extra += fmt::format("set label 2 \"no plateau\\n{{/*0.75 {}}}\" at graph 0.03, graph 0.12 "
-                         "left front tc rgb '{}'\n", enhanced_escape(ss.no_plateau_reason),
-                         kVermillion);
+    // Above the graph, two reasons a line, so a long list never runs over data or key.
+    std::string reasons = enhanced_escape(ss.no_plateau_reason);
+    int lines = 1, count = 0;
+    for (std::size_t pos = 0; (pos = reasons.find("; ", pos)) != std::string::npos; pos += 2) {
+      if (++count % 2 == 0) {
+        reasons.replace(pos, 2, ";\\n");
+        ++lines;
+      }
+    }
+    // Lines of the 16-point label are ~0.75 character heights of the 22-point default.
+    const double reasons_top = 0.75 * lines + 0.1;
+    extra += fmt::format("set label 2 \"no plateau: {}\" at graph 0, graph 1 offset 0, {} left "
+                         "front font ',16' tc rgb '{}'\n", reasons, reasons_top, kVermillion);
+    double top = reasons_top + 1.0;
+    if (!options.title.empty()) {  // the title moves above the reasons
+      extra += fmt::format("unset title\nset label 3 {} at graph 0.5, graph 1 offset 0, {} "
+                           "center noenhanced\n", gnuplot_quote(options.title), top + 0.2);
+      top += 1.2;
+    }
+    extra += fmt::format("set tmargin {:.1f}\n", top + 0.8);
   }
   // A start-up overshoot far above the plateau would flatten it: clip the view instead.
   const double view_hi = retained_lo + 4 * (retained_hi - retained_lo);

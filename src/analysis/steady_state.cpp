@@ -80,16 +80,20 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
     return e;
   }
 
+  if (n == 0) {
+    e.mean = e.std_error = e.naive_std_error = nan;
+    flag(e, "empty series");
+    return e;
+  }
   // The physical minimum wins over the half-series limit: a series too short for both is
-  // cut at the minimum and then judged by its (few) independent samples.
-  const std::size_t min_cut = first_index_at_strain(strain, options.min_transient_strain);
+  // cut at the minimum and then judged by its (few) independent samples. One that ends
+  // before the minimum keeps its second half, flagged, so short test runs still give a
+  // (flagged) number rather than none.
+  std::size_t min_cut = first_index_at_strain(strain, options.min_transient_strain);
   const auto max_cut = static_cast<std::size_t>(options.max_cut_fraction * static_cast<double>(n));
   if (min_cut >= n) {
-    e.cut_index = n;
-    e.cut_strain = n ? strain.back() : 0;
-    e.mean = e.std_error = e.naive_std_error = nan;
-    flag(e, "ends before the minimum transient strain");
-    return e;
+    flag(e, "shorter than the minimum transient");
+    min_cut = max_cut;
   }
   const MserCut cut = mser_truncation(y, min_cut, std::max(max_cut, min_cut), options.mser_batch);
   e.cut_index = std::clamp(cut.cut, min_cut, n - 1);
