@@ -392,6 +392,15 @@ void ResultsStore::record_analysis(std::int64_t run_id, const PointResult& resul
   transaction.commit();
 }
 
+std::int64_t ResultsStore::record_fit(const FitRecord& fit) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->require_writable("record_fit");
+  sqlite::Transaction transaction(impl_->db);
+  const std::int64_t fit_id = insert_fit_record(impl_->db, fit);
+  transaction.commit();
+  return fit_id;
+}
+
 StressSeries ResultsStore::stress_series(std::int64_t run_id) const {
   std::lock_guard lock(impl_->mutex);
   auto statement = impl_->db.prepare(

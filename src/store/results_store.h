@@ -13,6 +13,7 @@
 #include "run/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
+#include "store/fit_records.h"
 #include "store/query_result.h"
 #include "store/run_owner.h"
 
@@ -101,6 +102,10 @@ class ResultsStore {
   void fail_run(std::int64_t run_id, std::string_view error);
   // Replaces the averages of a done run (re-analysis of its stored series).
   void record_analysis(std::int64_t run_id, const PointResult& result);
+
+  // A fit of the flow curve and its points (fits, fit_points), in one transaction; returns
+  // the fit id. Throws on a point hash that is not stored.
+  std::int64_t record_fit(const FitRecord& fit);
 
   StressSeries stress_series(std::int64_t run_id) const;
   StatusCounts status_counts(std::int64_t campaign_id) const;

@@ -152,6 +152,33 @@ JOIN runs r ON r.id = s.run_id
 JOIN points p ON p.point_hash = r.point_hash;
 )sql";
 
+// Version 2: fits of the flow curve (`flow-curve` records each one) and, per fit, every
+// point it was given or left out, with the reason.
+constexpr std::string_view kSchemaV2Fits = R"sql(
+CREATE TABLE fits (
+  id               INTEGER PRIMARY KEY,
+  campaign         TEXT,              -- campaign name; NULL: points of every campaign
+  model            TEXT NOT NULL,     -- maron-pierce, free, boyer-phi, boyer-mu
+  created_at       TEXT NOT NULL,
+  parameters_json  TEXT NOT NULL,     -- {"parameters": {name: {value, std_error, fixed}}, ...}
+  chi2             REAL,              -- NULL when the fit did not run
+  dof              INTEGER NOT NULL,  -- used points - free parameters
+  chi2_per_dof     REAL,              -- NULL when dof = 0
+  converged        INTEGER NOT NULL CHECK (converged IN (0, 1)),
+  message          TEXT NOT NULL DEFAULT '',
+  where_clause     TEXT NOT NULL DEFAULT '',  -- flow-curve --where ('' = none)
+  include_flagged  INTEGER NOT NULL CHECK (include_flagged IN (0, 1))
+);
+CREATE TABLE fit_points (
+  fit_id      INTEGER NOT NULL REFERENCES fits(id),
+  point_hash  TEXT NOT NULL REFERENCES points(point_hash),
+  used        INTEGER NOT NULL CHECK (used IN (0, 1)),  -- in the data the fit was given
+  reason      TEXT NOT NULL DEFAULT '',                 -- why it was left out
+  PRIMARY KEY (fit_id, point_hash)
+) WITHOUT ROWID;
+CREATE INDEX fit_points_by_point ON fit_points(point_hash);
+)sql";
+
 std::int64_t pragma_int(sqlite::Connection& db, const char* name) {
   return db.scalar_int(std::string("PRAGMA ") + name);
 }
@@ -159,7 +186,7 @@ std::int64_t pragma_int(sqlite::Connection& db, const char* name) {
 }  // namespace
 
 const std::vector<Migration>& schema_migrations() {
-  static const std::vector<Migration> migrations = {{1, kSchemaV1}};
+  static const std::vector<Migration> migrations = {{1, kSchemaV1}, {2, kSchemaV2Fits}};
   return migrations;
 }
 
