@@ -1,15 +1,560 @@
-// `rheo-campaign flow-curve` and `series`: placeholders until the analysis lands.
+// `rheo-campaign flow-curve --db PATH [--campaign NAME] [--where COND] [--fit MODEL]
+// [--plot FILE] [--csv FILE] [--json] [--include-flagged]`: eta_r(phi) of the done points
+// (replicas combined), a fit, its record in the database, the table as CSV and figures.
+//
+// Reading goes through the read-only query path; --where is pasted into it as one
+// parenthesised condition on the `results` view. The store is opened read-write only at the
+// end, to record the fit (tables fits, fit_points); a database that cannot be written gets a
+// warning and no record.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/fit_data_from_table.h"
+#include "analysis/flow_curve_rows.h"
+#include "analysis/flow_curve_table.h"
+#include "analysis/gnuplot_figure.h"
+#include "analysis/plots.h"
+#include "analysis/quality_flags.h"
+#include "analysis/value_format.h"
+#include "analysis/viscosity_fits.h"
 #include "cli/commands.h"
+#include "run/stored_analysis.h"
+#include "spec/input_error.h"
+#include "store/db_path.h"
+#include "store/results_store.h"
 
 namespace rheo::cli {
-int flow_curve_command(const FlowCurveArgs&) {
-  fmt::print(stderr, "flow-curve: not built yet\n");
-  return 1;
+namespace {
+
+namespace fs = std::filesystem;
+using analysis::FitResult;
+using analysis::FlowCurvePoint;
+using analysis::FlowCurveRow;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string sql_quote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
+  return quoted + "'";
 }
-int series_command(const SeriesArgs&) {
-  fmt::print(stderr, "series: not built yet\n");
-  return 1;
+
+// The message of an InputError without its "field = value: " prefix.
+std::string bare_message(const InputError& e) {
+  const std::string what = e.what();
+  const std::string prefix = e.field() + " = " + e.value() + ": ";
+  return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
 }
+
+// --where is pasted into `WHERE (...)`: it must be one expression. Outside string literals
+// and quoted names: no ';', no comments, parentheses balanced and never closing more than
+// were opened (so the condition cannot escape its parentheses).
+void check_where(const std::string& where) {
+  const auto refuse = [&](const std::string& why) {
+    return InputError("--where", where, why + "; give one SQL condition on the results view, "
+                                              "e.g. \"phi >= 0.5 AND mu = 0.1\"");
+  };
+  int depth = 0;
+  char quote = 0;
+  bool any = false;
+  for (std::size_t i = 0; i < where.size(); ++i) {
+    const char c = where[i];
+    if (quote) {
+      if (c == quote) {
+        if (i + 1 < where.size() && where[i + 1] == quote) ++i;  // doubled quote
+        else quote = 0;
+      }
+      continue;
+    }
+    if (c == '\'' || c == '"' || c == '`') { quote = c; any = true; continue; }
+    if (c == '[') { quote = ']'; any = true; continue; }
+    if (c == ';') throw refuse("';' is not allowed (one condition, not statements)");
+    if (c == '-' && i + 1 < where.size() && where[i + 1] == '-')
+      throw refuse("comments ('--') are not allowed");
+    if (c == '/' && i + 1 < where.size() && where[i + 1] == '*')
+      throw refuse("comments ('/*') are not allowed");
+    if (c == '(') ++depth;
+    if (c == ')' && --depth < 0) throw refuse("unbalanced ')'");
+    if (!std::isspace(static_cast<unsigned char>(c))) any = true;
+  }
+  if (quote) throw refuse("unterminated quote");
+  if (depth != 0) throw refuse("unbalanced '('");
+  if (!any) throw refuse("empty condition");
+}
+
+// ---- reading the store ---------------------------------------------------------------------
+
+std::optional<std::string> text_at(const std::vector<QueryValue>& row, std::size_t i) {
+  if (const auto* s = std::get_if<std::string>(&row[i])) return *s;
+  return std::nullopt;
+}
+double number_at(const std::vector<QueryValue>& row, std::size_t i) {
+  if (const auto* d = std::get_if<double>(&row[i])) return *d;
+  if (const auto* n = std::get_if<std::int64_t>(&row[i])) return static_cast<double>(*n);
+  return kNaN;
+}
+
+struct Selection {
+  std::vector<analysis::StoredRun> runs;
+  std::map<std::string, std::string> curve_key_of;  // point hash -> flow_curve_key
+  std::map<std::string, std::int64_t> not_done;     // status -> points (selected campaign)
+};
+
+std::string campaign_condition(const FlowCurveArgs& args) {
+  return args.campaign.empty() ? std::string() : " AND campaign = " + sql_quote(args.campaign);
+}
+
+// Runs one read-only statement whose only user text is --where: its errors are --where's.
+QueryResult query_with_where(const ResultsStore& store, const FlowCurveArgs& args,
+                             const std::string& sql) {
+  try {
+    return store.query(sql);
+  } catch (const InputError& e) {
+    if (!args.where.empty()) throw InputError("--where", args.where, bare_message(e));
+    throw;
+  }
+}
+
+Selection select_points(const ResultsStore& store, const FlowCurveArgs& args) {
+  if (!args.campaign.empty()) {
+    const auto known = store.query("SELECT name FROM campaigns ORDER BY name");
+    bool found = false;
+    std::string names;
+    for (const auto& row : known.rows) {
+      const std::string name = text_at(row, 0).value_or("");
+      found = found || name == args.campaign;
+      names += (names.empty() ? "" : ", ") + name;
+    }
+    if (!found) {
+      throw InputError("--campaign", args.campaign,
+                       "no such campaign in the database (known: " +
+                           (names.empty() ? std::string("none") : names) + ")");
+    }
+  }
+  const std::string where = args.where.empty() ? "" : " AND (" + args.where + ")";
+  const std::string selected =
+      "SELECT * FROM results WHERE 1" + campaign_condition(args) + where;
+
+  Selection s;
+  const auto counts = query_with_where(
+      store, args,
+      "SELECT status, count(DISTINCT point_hash) FROM (" + selected +
+          ") WHERE status != 'done' GROUP BY status ORDER BY status");
+  for (const auto& row : counts.rows)
+    s.not_done[text_at(row, 0).value_or("?")] = static_cast<std::int64_t>(number_at(row, 1));
+
+  const auto rows = query_with_where(
+      store, args,
+      "SELECT r.point_hash, r.replica, r.phi, r.shear_rate, p.fluid_viscosity, "
+      "r.quality_flags, p.point_json, pr.analysis_json, r.eta_r, r.eta_r_err "
+      "FROM (" + selected + " AND status = 'done') r "
+      "JOIN points p ON p.point_hash = r.point_hash "
+      "JOIN point_results pr ON pr.run_id = r.run_id "
+      "ORDER BY r.phi, r.point_hash");
+  for (const auto& row : rows.rows) {
+    analysis::StoredRun run;
+    run.point_hash = text_at(row, 0).value_or("");
+    run.replica = static_cast<int>(number_at(row, 1));
+    run.phi = number_at(row, 2);
+    run.shear_rate = number_at(row, 3);
+    const double eta_f = number_at(row, 4);
+    run.flags = analysis::parse_quality_flags(text_at(row, 5).value_or(""));
+    const std::string point_json = text_at(row, 6).value_or("{}");
+    run.replica_group = replica_group_key(point_json);
+    s.curve_key_of[run.point_hash] = flow_curve_key(point_json);
+    if (const auto analysis_json = text_at(row, 7)) {
+      run.run = run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
+    } else {  // no analysis record: eta_r alone
+      run.run.quantities = {};
+      for (auto* q : {&run.run.quantities.pressure, &run.run.quantities.eta_n,
+                      &run.run.quantities.n1, &run.run.quantities.n2, &run.run.quantities.mu_m,
+                      &run.run.quantities.viscous_number})
+        *q = {kNaN, kNaN};
+      run.run.quantities.eta_r = {number_at(row, 8), number_at(row, 9)};
+    }
+    run.run.steady_state.no_plateau =
+        run.run.steady_state.no_plateau || run.flags.count(analysis::QualityFlag::kNoPlateau);
+    s.runs.push_back(std::move(run));
+  }
+  return s;
+}
+
+// Keys of the points' JSON (other than phi, seed, replica) whose values differ: a flow curve
+// mixing them is not one curve.
+std::vector<std::string> differing_keys(const Selection& s) {
+  std::map<std::string, std::set<std::string>> values;
+  for (const auto& [hash, key] : s.curve_key_of) {
+    const nlohmann::json fields = nlohmann::json::parse(key);
+    for (const auto& [name, value] : fields.items()) values[name].insert(value.dump());
+  }
+  std::vector<std::string> names;
+  for (const auto& [name, distinct] : values)
+    if (distinct.size() > 1) names.push_back(name);
+  return names;
+}
+
+// ---- fits ----------------------------------------------------------------------------------
+
+struct Fit {
+  FitResult result;
+  std::optional<std::int64_t> record_id;
+};
+
+std::string model_formula(analysis::FitModel model) {
+  switch (model) {
+    case analysis::FitModel::kMaronPierce: return "eta_r = A (1 - phi/phi_J)^-2";
+    case analysis::FitModel::kFreeExponent: return "eta_r = A (1 - phi/phi_J)^-beta";
+    case analysis::FitModel::kBoyerVolumeFraction: return "phi = phi_m / (1 + J^1/2)";
+    case analysis::FitModel::kBoyerFriction:
+      return "mu_m = mu1 + (mu2 - mu1)/(1 + J0/J) + J + (5/2) phi_m J^1/2";
+  }
+  return "";
+}
+
+nlohmann::json number_json(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
+
+nlohmann::json parameters_json(const FitResult& fit) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (std::size_t k = 0; k < fit.parameter_names.size(); ++k) {
+    parameters[fit.parameter_names[k]] = {
+        {"value", number_json(fit.values[k])},
+        {"std_error", number_json(k < fit.std_errors.size() ? fit.std_errors[k] : kNaN)},
+        {"fixed", k < fit.fixed.size() && fit.fixed[k]}};
+  }
+  nlohmann::json covariance = nlohmann::json::array();
+  for (const auto& row : fit.covariance) {
+    nlohmann::json r = nlohmann::json::array();
+    for (double c : row) r.push_back(number_json(c));
+    covariance.push_back(r);
+  }
+  return {{"order", fit.parameter_names},
+          {"parameters", parameters},
+          {"covariance", covariance},
+          {"error_scale", number_json(fit.error_scale)}};
+}
+
+std::vector<Fit> run_fits(const std::vector<FlowCurveRow>& rows, const FlowCurveArgs& args,
+                          analysis::BoyerFit* boyer) {
+  std::vector<Fit> fits;
+  if (args.fit == "boyer") {
+    *boyer = analysis::fit_boyer(analysis::volume_fraction_fit_data(rows, args.include_flagged),
+                                 analysis::friction_fit_data(rows, args.include_flagged));
+    fits.push_back({boyer->volume_fraction, std::nullopt});
+    fits.push_back({boyer->friction, std::nullopt});
+  } else if (args.fit == "free") {
+    fits.push_back(
+        {analysis::fit_free_exponent(analysis::viscosity_fit_data(rows, args.include_flagged)),
+         std::nullopt});
+  } else {
+    fits.push_back(
+        {analysis::fit_maron_pierce(analysis::viscosity_fit_data(rows, args.include_flagged)),
+         std::nullopt});
+  }
+  return fits;
+}
+
+FitRecord fit_record(const Fit& fit, const std::vector<FlowCurvePoint>& points,
+                     const FlowCurveArgs& args) {
+  const FitResult& r = fit.result;
+  FitRecord record;
+  record.campaign = args.campaign;
+  record.model = analysis::to_string(r.model);
+  record.parameters_json = parameters_json(r).dump();
+  if (std::isfinite(r.chi2)) record.chi2 = r.chi2;
+  record.dof = r.dof;
+  if (std::isfinite(r.chi2_per_dof)) record.chi2_per_dof = r.chi2_per_dof;
+  record.converged = r.converged;
+  record.message = r.message;
+  record.where_clause = args.where;
+  record.include_flagged = args.include_flagged;
+  for (const auto& o : analysis::fit_point_outcomes(points, r))
+    record.points.push_back({o.point_hash, o.used, o.reason});
+  return record;
+}
+
+// Records every fit; a database that cannot be written is a warning, not a failure.
+void record_fits(std::vector<Fit>& fits, const std::vector<FlowCurvePoint>& points,
+                 const FlowCurveArgs& args) {
+  try {
+    auto store = ResultsStore::open(args.db_path);
+    for (Fit& fit : fits) fit.record_id = store.record_fit(fit_record(fit, points, args));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "flow-curve: warning: fit not recorded in {}: {}\n", args.db_path,
+               e.what());
+  }
+}
+
+// ---- output --------------------------------------------------------------------------------
+
+std::string with_error(const analysis::MeanWithError& v, int digits = 4) {
+  if (!std::isfinite(v.mean)) return "-";
+  return analysis::format_with_error(v.mean, v.std_error, digits);
+}
+std::string plain(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : "-"; }
+
+std::string aligned(const std::vector<std::vector<std::string>>& table,
+                    const std::vector<bool>& left) {
+  std::vector<std::size_t> width(table.front().size(), 0);
+  // Display width: count UTF-8 code points, not bytes ("±").
+  const auto length = [](const std::string& s) {
+    return static_cast<std::size_t>(
+        std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xc0) != 0x80; }));
+  };
+  for (const auto& row : table)
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], length(row[c]));
+  std::string out;
+  for (const auto& row : table) {
+    std::string line;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(width[c] - length(row[c]), ' ');
+      line += (c ? "  " : "") + (left[c] ? row[c] + pad : pad + row[c]);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string rows_table(const std::vector<FlowCurvePoint>& points) {
+  std::vector<std::vector<std::string>> table = {
+      {"phi", "eta_r", "mu_m", "J", "N1", "N2", "P", "replicas", "flags", "point"}};
+  for (const auto& p : points) {
+    const auto& q = p.row.quantities;
+    const std::string flags = analysis::to_string(p.row.flags);
+    table.push_back({fmt::format("{:.4g}", p.row.phi), with_error(q.eta_r), with_error(q.mu_m),
+                     with_error(q.viscous_number), with_error(q.n1), with_error(q.n2),
+                     with_error(q.pressure), std::to_string(p.row.n_replicas),
+                     flags.empty() ? "-" : flags, p.row.point});
+  }
+  return aligned(table, {false, false, false, false, false, false, false, false, true, true});
+}
+
+std::string point_label(const FlowCurvePoint& p) {
+  return fmt::format("phi = {:.4g} ({})", p.row.phi, p.row.point);
+}
+
+std::string fit_report(const Fit& fit, const std::vector<FlowCurvePoint>& points,
+                       const FlowCurveArgs& args) {
+  const FitResult& r = fit.result;
+  const std::string name = analysis::to_string(r.model);
+  std::string out;
+  if (r.converged) {
+    out += fmt::format("fit {}: {}, on {} of {} points\n", name, model_formula(r.model),
+                       r.used.size(), points.size());
+    std::size_t width = 0;
+    for (const auto& n : r.parameter_names) width = std::max(width, n.size());
+    for (std::size_t k = 0; k < r.parameter_names.size(); ++k) {
+      out += fmt::format("  {:<{}} = {}{}\n", r.parameter_names[k], width,
+                         analysis::format_with_error(r.values[k], r.std_errors[k]),
+                         r.fixed[k] ? "  (fixed from boyer-phi, error propagated)" : "");
+    }
+    if (r.dof > 0) {
+      out += fmt::format("  chi2/dof = {:.3g} (chi2 = {:.3g}, dof = {}); errors scaled by {:.3g}\n",
+                         r.chi2_per_dof, r.chi2, r.dof, r.error_scale);
+    } else {
+      out += fmt::format("  chi2 = {:.3g}, dof = 0: as many parameters as points, no chi2/dof; "
+                         "errors from the stored errors alone\n", r.chi2);
+    }
+  } else {
+    out += fmt::format("fit {}: not possible: {}\n", name, r.message);
+  }
+  std::size_t flagged_out = 0;
+  for (const auto& e : r.excluded) {
+    out += fmt::format("  left out: {}: {}\n", point_label(points[e.index]), e.reason);
+    if (e.reason.rfind("flagged", 0) == 0) ++flagged_out;
+  }
+  if (!r.converged && flagged_out > 0 && !args.include_flagged) {
+    out += fmt::format("  {} of the {} points are flagged and left out; pass --include-flagged "
+                       "to fit them anyway (their values are then not trustworthy "
+                       "steady-state averages)\n", flagged_out, points.size());
+  }
+  if (r.converged && args.include_flagged) {
+    std::size_t flagged_used = 0;
+    for (std::size_t i : r.used) flagged_used += !points[i].row.flags.empty();
+    if (flagged_used > 0) {
+      out += fmt::format("  {} flagged point(s) included (--include-flagged): read the "
+                         "result with care\n", flagged_used);
+    }
+  }
+  if (fit.record_id) out += fmt::format("  recorded as fit {} in {}\n", *fit.record_id, args.db_path);
+  return out;
+}
+
+nlohmann::json value_json(const analysis::MeanWithError& v) {
+  return {{"mean", number_json(v.mean)}, {"std_error", number_json(v.std_error)}};
+}
+
+nlohmann::json output_json(const std::vector<FlowCurvePoint>& points,
+                           const std::vector<Fit>& fits, const FlowCurveArgs& args,
+                           const std::vector<std::string>& warnings,
+                           const std::map<std::string, std::string>& files) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& p : points) {
+    const auto& q = p.row.quantities;
+    nlohmann::json flags = nlohmann::json::array();
+    for (auto f : p.row.flags) flags.push_back(analysis::to_string(f));
+    rows.push_back({{"point", p.row.point},
+                    {"points", p.point_hashes},
+                    {"phi", p.row.phi},
+                    {"shear_rate", p.row.shear_rate},
+                    {"n_replicas", p.row.n_replicas},
+                    {"eta_r", value_json(q.eta_r)},
+                    {"eta_n", value_json(q.eta_n)},
+                    {"N1", value_json(q.n1)},
+                    {"N2", value_json(q.n2)},
+                    {"mu_m", value_json(q.mu_m)},
+                    {"J", value_json(q.viscous_number)},
+                    {"pressure", value_json(q.pressure)},
+                    {"flags", flags}});
+  }
+  nlohmann::json fit_list = nlohmann::json::array();
+  for (const Fit& fit : fits) {
+    const FitResult& r = fit.result;
+    nlohmann::json j = parameters_json(r);
+    j["model"] = analysis::to_string(r.model);
+    j["converged"] = r.converged;
+    j["message"] = r.message;
+    j["chi2"] = number_json(r.chi2);
+    j["dof"] = r.dof;
+    j["chi2_per_dof"] = number_json(r.chi2_per_dof);
+    nlohmann::json used = nlohmann::json::array(), excluded = nlohmann::json::array();
+    for (std::size_t i : r.used) used.push_back(points[i].row.point);
+    for (const auto& e : r.excluded)
+      excluded.push_back({{"point", points[e.index].row.point}, {"reason", e.reason}});
+    j["used"] = used;
+    j["excluded"] = excluded;
+    j["fit_id"] = fit.record_id ? nlohmann::json(*fit.record_id) : nlohmann::json(nullptr);
+    fit_list.push_back(j);
+  }
+  return {{"db", args.db_path},
+          {"campaign", args.campaign.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.campaign)},
+          {"where", args.where},
+          {"include_flagged", args.include_flagged},
+          {"rows", rows},
+          {"fits", fit_list},
+          {"files", files},
+          {"warnings", warnings}};
+}
+
+fs::path friction_plot_path(const fs::path& plot) {
+  return plot.parent_path() / (plot.stem().string() + "_mu_J" + plot.extension().string());
+}
+
+void check_output_file(const char* option, const std::string& path) {
+  const fs::path p(path);
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(option, path, "its directory does not exist");
+  if (fs::is_directory(p, ec)) throw InputError(option, path, "is a directory");
+}
+
+}  // namespace
+
+int flow_curve_command(const FlowCurveArgs& args) {
+  check_existing_db_path(args.db_path);
+  if (!args.where.empty()) check_where(args.where);
+  if (!args.plot.empty()) {
+    check_output_file("--plot", args.plot);
+    try {
+      analysis::gnuplot_terminal_for(args.plot);
+    } catch (const std::invalid_argument&) {
+      throw InputError("--plot", args.plot, "use a .png, .svg or .pdf file name");
+    }
+  }
+  if (!args.csv.empty()) check_output_file("--csv", args.csv);
+
+  Selection selection;
+  {
+    const auto store = ResultsStore::open_read_only(args.db_path);
+    selection = select_points(store, args);
+  }
+  const std::vector<FlowCurvePoint> points = analysis::group_replicas(selection.runs);
+  const std::vector<FlowCurveRow> rows = analysis::flow_curve_rows(points);
+
+  std::vector<std::string> warnings;
+  if (const auto keys = differing_keys(selection); !keys.empty()) {
+    std::string list;
+    for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+    warnings.push_back("the selected points differ in more than phi (" + list +
+                       "): they are fitted as one curve; select one with --campaign or --where");
+  }
+  for (const auto& [status, n] : selection.not_done) {
+    warnings.push_back(fmt::format("{} {} point(s) not shown (only done points are)", n, status));
+  }
+
+  std::vector<Fit> fits;
+  analysis::BoyerFit boyer;
+  if (!points.empty()) {
+    fits = run_fits(rows, args, &boyer);
+    record_fits(fits, points, args);
+  }
+
+  std::map<std::string, std::string> files;
+  if (!args.csv.empty() && !points.empty()) {
+    analysis::write_flow_curve_csv(fs::path(args.csv), rows);
+    files["csv"] = args.csv;
+  }
+  if (!args.plot.empty() && !points.empty()) {
+    analysis::PlotOptions options;
+    if (!args.campaign.empty()) options.title = "campaign " + args.campaign;
+    const FitResult* viscosity_fit =
+        args.fit == "boyer" || fits.empty() ? nullptr : &fits.front().result;
+    analysis::plot_viscosity_curve(rows, viscosity_fit, args.plot, options);
+    files["plot"] = args.plot;
+    const fs::path friction = friction_plot_path(args.plot);
+    try {
+      analysis::plot_friction_law(rows, args.fit == "boyer" ? &boyer : nullptr, friction,
+                                  options);
+      files["plot_mu_J"] = friction.string();
+    } catch (const std::invalid_argument& e) {
+      warnings.push_back(fmt::format("no mu_m(J) figure: {}", e.what()));
+    }
+  }
+
+  if (args.json) {
+    fmt::print("{}\n", output_json(points, fits, args, warnings, files).dump(2));
+    for (const auto& w : warnings) fmt::print(stderr, "flow-curve: warning: {}\n", w);
+    return 0;
+  }
+
+  const std::string scope =
+      (args.campaign.empty() ? std::string("every campaign") : "campaign " + args.campaign) +
+      (args.where.empty() ? std::string() : ", where " + args.where);
+  if (points.empty()) {
+    fmt::print("no done points ({}): no table, no fit\n", scope);
+  } else {
+    fmt::print("flow curve of {}: {} point(s), {} run(s); eta_r, N1, N2 scaled by eta_f "
+               "gdot, P in LAMMPS units, errors are 1 standard error\n\n{}",
+               scope, points.size(), selection.runs.size(), rows_table(points));
+  }
+  for (const auto& w : warnings) fmt::print("warning: {}\n", w);
+  for (const Fit& fit : fits) fmt::print("\n{}", fit_report(fit, points, args));
+  if (!fits.empty()) {
+    const FitResult& first = fits.front().result;
+    const char* name = args.fit == "boyer" ? "phi_m" : "phi_J";
+    fmt::print("\n");
+    if (first.converged) {
+      fmt::print("fitted {} = {}\n", name,
+                 analysis::format_with_error(first.value(name), first.error(name)));
+    } else {
+      fmt::print("fitted {}: none (the fit could not run)\n", name);
+    }
+  }
+  for (const auto& [what, path] : files) fmt::print("wrote {}: {}\n", what, path);
+  return 0;
+}
+
 }  // namespace rheo::cli

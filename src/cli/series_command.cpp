@@ -1,0 +1,148 @@
+// `rheo-campaign series --db PATH --point HASH [--plot FILE]`: eta_r against strain of the
+// done run of one point (the seed's Fig. 1(e)), re-analysed from its stored samples: where
+// the steady state starts, its mean and error, the flags, and a coarse strain profile.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "analysis/gnuplot_figure.h"
+#include "analysis/plots.h"
+#include "analysis/rheology_quantities.h"
+#include "analysis/value_format.h"
+#include "cli/commands.h"
+#include "spec/input_error.h"
+#include "store/db_path.h"
+#include "store/results_store.h"
+
+namespace rheo::cli {
+namespace {
+
+std::string text_at(const std::vector<QueryValue>& row, std::size_t i) {
+  if (const auto* s = std::get_if<std::string>(&row[i])) return *s;
+  return "";
+}
+double number_at(const std::vector<QueryValue>& row, std::size_t i) {
+  if (const auto* d = std::get_if<double>(&row[i])) return *d;
+  if (const auto* n = std::get_if<std::int64_t>(&row[i])) return static_cast<double>(*n);
+  return std::nan("");
+}
+
+// Strain profile in `bins` equal strain windows: window, samples, mean eta_r.
+std::string strain_profile(const std::vector<double>& strain, const std::vector<double>& eta_r,
+                           double cut_strain, int bins) {
+  const double lo = strain.front(), hi = strain.back();
+  if (!(hi > lo)) return "";
+  std::string out = "  strain window     samples   mean eta_r\n";
+  std::size_t i = 0;
+  for (int b = 0; b < bins; ++b) {
+    const double from = lo + (hi - lo) * b / bins, to = lo + (hi - lo) * (b + 1) / bins;
+    double sum = 0;
+    std::size_t n = 0;
+    for (; i < strain.size() && (strain[i] < to || b == bins - 1); ++i, ++n) sum += eta_r[i];
+    out += fmt::format("  {:6.3f} - {:6.3f}  {:>8}   {:>10}{}\n", from, to, n,
+                       n ? fmt::format("{:.4g}", sum / n) : std::string("-"),
+                       cut_strain < to && cut_strain >= from ? "   <- steady state from here" : "");
+  }
+  return out;
+}
+
+}  // namespace
+
+int series_command(const SeriesArgs& args) {
+  check_existing_db_path(args.db_path);
+  std::string prefix = args.point_hash;
+  std::transform(prefix.begin(), prefix.end(), prefix.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (prefix.empty() || prefix.size() > 16 ||
+      !std::all_of(prefix.begin(), prefix.end(),
+                   [](unsigned char c) { return std::isxdigit(c) != 0; })) {
+    throw InputError("--point", args.point_hash,
+                     "a point hash is up to 16 hexadecimal digits (see `query --sql "
+                     "\"SELECT point_hash, phi FROM results\"`)");
+  }
+  if (!args.plot.empty()) {
+    try {
+      analysis::gnuplot_terminal_for(args.plot);
+    } catch (const std::invalid_argument&) {
+      throw InputError("--plot", args.plot, "use a .png, .svg or .pdf file name");
+    }
+  }
+
+  const auto store = ResultsStore::open_read_only(args.db_path);
+  // The prefix is validated hexadecimal: it can be pasted into the statement.
+  const auto points = store.query(
+      "SELECT p.point_hash, p.phi, p.shear_rate, p.fluid_viscosity, "
+      "(SELECT r.id FROM runs r WHERE r.point_hash = p.point_hash AND r.status = 'done'), "
+      "(SELECT r.status FROM runs r WHERE r.point_hash = p.point_hash ORDER BY r.id DESC "
+      "LIMIT 1), "
+      "(SELECT group_concat(c.name, ', ') FROM campaign_points cp JOIN campaigns c "
+      "ON c.id = cp.campaign_id WHERE cp.point_hash = p.point_hash) "
+      "FROM points p WHERE p.point_hash LIKE '" + prefix + "%' ORDER BY p.point_hash");
+  if (points.rows.empty()) {
+    throw InputError("--point", args.point_hash, "no such point in " + args.db_path);
+  }
+  if (points.rows.size() > 1) {
+    std::string list;
+    for (const auto& row : points.rows) list += (list.empty() ? "" : ", ") + text_at(row, 0);
+    throw InputError("--point", args.point_hash, "ambiguous prefix: " + list);
+  }
+  const auto& row = points.rows.front();
+  const std::string hash = text_at(row, 0);
+  const double phi = number_at(row, 1), shear_rate = number_at(row, 2), eta_f = number_at(row, 3);
+  const double run_id = number_at(row, 4);
+  const std::string latest = text_at(row, 5);
+  if (!std::isfinite(run_id)) {
+    throw InputError("--point", args.point_hash,
+                     "has no done run (latest run: " + (latest.empty() ? "none" : latest) + ")");
+  }
+  const auto id = static_cast<std::int64_t>(run_id);
+  const auto stored = store.query(
+      "SELECT quality_flags, eta_r, eta_r_err FROM point_results WHERE run_id = " +
+      std::to_string(id));
+  const std::string flags = stored.rows.empty() ? "" : text_at(stored.rows.front(), 0);
+
+  const StressSeries series = store.stress_series(id);
+  if (series.samples.empty()) {
+    throw std::runtime_error("run " + std::to_string(id) + " of point " + hash +
+                             " has no stored samples");
+  }
+  const auto run = analysis::analyse_run(series, shear_rate, eta_f);
+  const auto& ss = run.steady_state;
+  const auto strain = analysis::sample_strains(series, shear_rate);
+  const auto eta_r = analysis::reduced_viscosity_series(series, shear_rate, eta_f);
+
+  fmt::print("point {} (campaign {}), phi = {:.4g}, run {}: {} samples, strain {:.4g} to {:.4g}\n",
+             hash, text_at(row, 6), phi, id, strain.size(), strain.front(), strain.back());
+  fmt::print("steady state from strain {:.4g} (sample {}{})\n", ss.cut_strain, ss.cut_index,
+             ss.cut_at_limit ? ", at the limit of the MSER search" : "");
+  fmt::print("eta_r = {} (1 s.e.) over {} samples: {:.3g} independent, correlation strain {:.3g}\n",
+             analysis::format_with_error(ss.mean, ss.std_error), ss.n_retained, ss.n_effective,
+             ss.correlation_strain);
+  fmt::print("drift after the cut: d eta_r / d strain = {}\n",
+             analysis::format_with_error(ss.trend_slope, ss.trend_slope_error));
+  fmt::print("flags: {}{}\n", flags.empty() ? "none" : flags,
+             ss.no_plateau ? " (no plateau: " + ss.no_plateau_reason + ")" : "");
+  if (!stored.rows.empty()) {
+    const double stored_eta = number_at(stored.rows.front(), 1);
+    if (std::isfinite(stored_eta) && std::abs(stored_eta - ss.mean) > 1e-9 * std::abs(ss.mean)) {
+      fmt::print("note: the stored eta_r ({}) differs from this re-analysis: it was analysed "
+                 "by another version\n", analysis::format_with_error(
+                                             stored_eta, number_at(stored.rows.front(), 2)));
+    }
+  }
+  fmt::print("\n{}", strain_profile(strain, eta_r, ss.cut_strain, 10));
+
+  if (!args.plot.empty()) {
+    analysis::PlotOptions options;
+    options.title = fmt::format("point {}, φ = {:.4g}", hash, phi);
+    analysis::plot_strain_series(strain, eta_r, ss, args.plot, options);
+    fmt::print("\nwrote plot: {}\n", args.plot);
+  }
+  return 0;
+}
+
+}  // namespace rheo::cli
