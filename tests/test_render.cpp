@@ -1,5 +1,6 @@
 // Rendering templates/in.create and templates/in.run. For the seed point the commands must
 // be the seed paper's scripts (Ness 2022), up to the documented changes.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -247,12 +248,15 @@ TEST(Render, EveryDemoPointRenders) {
     EXPECT_EQ(out.create.find("{{"), std::string::npos);
     EXPECT_EQ(out.run.find("{{"), std::string::npos);
     const auto run = commands(out.run);
+    const LammpsSettings s = map_to_lammps(points[i]);
     EXPECT_NE(std::find(run.begin(), run.end(),
-                        "pair_style hybrid/overlay granular lubricate/bmpoly 0.5 1 1 0.001 "
-                        "0.05 1 0"),
+                        fmt::format("pair_style hybrid/overlay granular lubricate/bmpoly {:g} 1 1 "
+                                    "{:g} {:g} 1 0",
+                                    s.fluid_viscosity, s.h_min, s.h_cut)),
               run.end())
         << out.run;
-    EXPECT_NE(std::find(run.begin(), run.end(), "fix 2 all deform 1 xy erate 0.01 remap v"),
+    EXPECT_NE(std::find(run.begin(), run.end(),
+                        fmt::format("fix 2 all deform 1 xy erate {:g} remap v", s.shear_rate)),
               run.end());
   }
 }

@@ -192,8 +192,9 @@ TEST(SpecParse, ShippedDemoCampaign) {
     const LammpsSettings s = map_to_lammps(points[i]);
     EXPECT_EQ(s.n_large, n[i]);
     EXPECT_EQ(s.n_small, n[i]);
-    EXPECT_DOUBLE_EQ(s.shear_rate, 0.01);
-    EXPECT_DOUBLE_EQ(s.fluid_viscosity, 0.5);
+    // gdot = St_k sqrt(k_n / rho a^3), eta_f = rho gdot a^2 / St (the demo's own numbers).
+    EXPECT_DOUBLE_EQ(s.shear_rate, points[i].stiffness_number * 100);
+    EXPECT_DOUBLE_EQ(s.fluid_viscosity, s.shear_rate / points[i].stokes_number);
     EXPECT_FALSE(points[i].timestep.has_value());
   }
 }

@@ -3,14 +3,16 @@
 source "$(dirname "$0")/lib.sh"
 
 db="$WORK/fail.db"
-# Two good points and one whose timestep is far above every stability limit: its random
+# A good point and one whose timestep is far above every stability limit (allowed by
+# "allow_unstable"): its random
 # packing explodes and LAMMPS stops with "Lost atoms".
 cat > "$WORK/spec.json" <<'JSON'
 {
   "name": "fail",
   "base": {"a_over_L": 0.068, "stiffness_number": 1e-4, "stokes_number": 0.05,
-           "mu": 0.1, "phi": 0.5, "strain": 0.02, "seed": 4242, "timestep": 5e-5},
-  "sweep": {"timestep": [5e-5, 0.5]}
+           "mu": 0.1, "phi": 0.5, "strain": 0.02, "seed": 4242, "timestep": 2e-4,
+           "allow_unstable": true},
+  "sweep": {"timestep": [2e-4, 0.05]}
 }
 JSON
 rc=0
