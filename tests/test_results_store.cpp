@@ -159,9 +159,9 @@ TEST(ResultsStore, CreatesTheSchemaInAnEmptyFile) {
         "SELECT name FROM sqlite_schema WHERE type IN ('table', 'view') ORDER BY name");
     std::vector<std::string> names;
     for (const auto& row : objects.rows) names.push_back(text(row[0]));
-    EXPECT_EQ(names, (std::vector<std::string>{"campaign_points", "campaigns",
-                                               "point_results", "points", "results", "runs",
-                                               "samples", "stress_samples"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"campaign_points", "campaigns", "fit_points",
+                                               "fits", "point_results", "points", "results",
+                                               "runs", "samples", "stress_samples"}));
     const QueryResult results = store.query("SELECT * FROM results");
     const std::vector<std::string> required = {
         "point_hash", "campaign", "phi", "mu", "a_over_L", "stiffness_number",
