@@ -38,7 +38,8 @@ configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info.h @O
 # Everything that does not touch LAMMPS internals: spec, render, run orchestration, store,
 # analysis.
 file(GLOB_RECURSE RHEO_CORE_SOURCES CONFIGURE_DEPENDS
-     src/spec/*.cpp src/render/*.cpp src/run/*.cpp src/store/*.cpp src/analysis/*.cpp)
+     src/spec/*.cpp src/render/*.cpp src/run/*.cpp src/store/*.cpp src/analysis/*.cpp
+     src/scale/*.cpp)
 add_library(rheo_core STATIC ${RHEO_CORE_SOURCES})
 target_include_directories(rheo_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rheo_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3

@@ -16,6 +16,9 @@ struct RunArgs {
   int task = 0;
   int task_count = 1;
   bool quiet = false;
+  // Write MAIN.tasks/task-<task>.db instead of --db (docs/scaling.md); on by itself in a
+  // Slurm array task with --of > 1.
+  bool task_store = false;
 };
 int run_command(const RunArgs& args);
 
@@ -35,6 +38,7 @@ int query_command(const QueryArgs& args);
 struct StatusArgs {
   std::string db_path;
   std::string campaign;
+  double stale_minutes = 10;  // a running row whose heartbeat is older is stale
 };
 int status_command(const StatusArgs& args);
 
@@ -56,6 +60,27 @@ struct SeriesArgs {
   std::string plot;
 };
 int series_command(const SeriesArgs& args);
+
+// `array SPEC --scheduler slurm --db MAIN ...` (src/cli/array_command.cpp)
+struct ArrayArgs {
+  std::string spec_path;
+  std::string scheduler;
+  std::string db_path;
+  int points_per_task = 1;
+  int ranks_per_point = 1;
+  std::string time_limit;
+  std::string partition;
+  int max_running = 0;  // 0: no throttle
+  bool dry_run = false;
+  std::string script_path;  // where the sbatch script goes; default MAIN.tasks/array.sbatch
+};
+int array_command(const ArrayArgs& args);
+
+// `merge --db MAIN`: every MAIN.tasks/task-*.db into MAIN (src/cli/merge_command.cpp)
+struct MergeArgs {
+  std::string db_path;
+};
+int merge_command(const MergeArgs& args);
 
 // Where the templates are: $RHEO_TEMPLATE_DIR, else the source tree's templates/.
 std::string template_dir();

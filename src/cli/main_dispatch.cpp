@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--of", run.task_count, "number of tasks sharing the campaign")
       ->default_val(1)->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress lines");
+  run_cmd->add_flag("--task-store", run.task_store,
+                    "write DB.tasks/task-<task>.db, not --db (array tasks; docs/scaling.md)");
 
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "write the LAMMPS inputs of every point");
@@ -57,6 +59,36 @@ int main(int argc, char** argv) {
   auto* status_cmd = app.add_subcommand("status", "points per status, failures and flags");
   status_cmd->add_option("--db", status.db_path, "SQLite results database")->required();
   status_cmd->add_option("--campaign", status.campaign, "only this campaign");
+  status_cmd->add_option("--stale-minutes", status.stale_minutes,
+                         "a running point whose heartbeat is older is stale")
+      ->default_val(10)->check(CLI::PositiveNumber);
+
+  ArrayArgs array;
+  auto* array_cmd = app.add_subcommand("array", "write and submit a Slurm array job");
+  array_cmd->add_option("spec", array.spec_path, "campaign spec (JSON)")->required();
+  array_cmd->add_option("--scheduler", array.scheduler, "batch system")
+      ->required()->check(CLI::IsMember({"slurm"}));
+  array_cmd->add_option("--db", array.db_path, "main SQLite results database")
+      ->default_val("rheo-campaign.db");
+  array_cmd->add_option("--points-per-task", array.points_per_task,
+                        "points per array task (run one after the other)")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  array_cmd->add_option("--ranks-per-point", array.ranks_per_point,
+                        "MPI ranks of each point (--ntasks of each array task)")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  array_cmd->add_option("--time", array.time_limit, "time limit per task (HH:MM:SS)");
+  array_cmd->add_option("--partition", array.partition, "Slurm partition");
+  array_cmd->add_option("--max-running", array.max_running,
+                        "tasks running at once (the %K of --array)")
+      ->check(CLI::PositiveNumber);
+  array_cmd->add_option("--script", array.script_path,
+                        "where the sbatch script goes (default DB.tasks/array.sbatch)");
+  array_cmd->add_flag("--dry-run", array.dry_run,
+                      "list new, done and failed points and the core-hours; submit nothing");
+
+  MergeArgs merge;
+  auto* merge_cmd = app.add_subcommand("merge", "collect task databases into the main one");
+  merge_cmd->add_option("--db", merge.db_path, "main SQLite results database")->required();
 
   FlowCurveArgs flow;
   auto* flow_cmd = app.add_subcommand("flow-curve", "eta_r(phi) with errors, fits and plots");
@@ -89,6 +121,8 @@ int main(int argc, char** argv) {
     if (*render_cmd) return render_command(render);
     if (*query_cmd) return query_command(query);
     if (*status_cmd) return status_command(status);
+    if (*array_cmd) return array_command(array);
+    if (*merge_cmd) return merge_command(merge);
     if (*flow_cmd) return flow_curve_command(flow);
     if (*series_cmd) return series_command(series);
   } catch (const InputError& e) {

@@ -1,6 +1,10 @@
 // `rheo-campaign run SPEC [--db PATH] [--jobs N] [--ranks-per-point P] [--task i --of T]`
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +13,7 @@
 #include "run/worker_process.h"
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
+#include "scale/task_store.h"
 #include "store/db_path.h"
 
 namespace rheo::cli {
@@ -34,7 +39,47 @@ int run_command(const RunArgs& args) {
   options.task = args.task;
   options.task_count = args.task_count;
   options.show_progress = !args.quiet;
+
+  // Ensemble mode (docs/scaling.md): started as K copies by `mpirun -np K`, rank 0 is the
+  // orchestrator with K / P points at once, each a worker under its own `mpirun -np P`;
+  // the other ranks leave at once, so their cores go to those workers.
+  if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE")) {
+    const int world = std::atoi(size);
+    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+    if (rank && std::atoi(rank) != 0) return 0;
+    if (world > 1) {
+      options.jobs = std::max(1, world / args.ranks_per_point);
+      fmt::print("ensemble mode: {} ranks, {} ranks per point: {} points at once\n", world,
+                 args.ranks_per_point, options.jobs);
+    }
+  }
+
+  // A task database (docs/scaling.md): live on the local disk, published after every
+  // change to MAIN.tasks/task-<i>.db; done points of MAIN are skipped.
+  const bool array_task = std::getenv("SLURM_ARRAY_TASK_ID") && args.task_count > 1;
+  std::string local_db;
+  if (args.task_store || array_task) {
+    namespace fs = std::filesystem;
+    const std::string published = task_store_path(args.db_path, args.task);
+    fs::create_directories(task_store_dir(args.db_path));
+    const char* tmp = std::getenv("TMPDIR");
+    local_db = (fs::path(tmp && *tmp ? tmp : "/tmp") /
+                fmt::format("rheo-task-{}-{}.db", getpid(), args.task))
+                   .string();
+    std::error_code ec;
+    if (fs::exists(published, ec)) fs::copy_file(published, local_db,
+                                                fs::copy_options::overwrite_existing);
+    options.db_path = local_db;
+    options.publish_path = published;
+    options.work_root = work_root_for(args.db_path);
+    options.skip_done_in = {args.db_path};
+  }
   const auto summary = run_campaign(spec, spec_text.str(), options);
+  if (!local_db.empty()) {
+    std::error_code ec;
+    for (const char* suffix : {"", "-wal", "-shm"})
+      std::filesystem::remove(local_db + suffix, ec);
+  }
 
   fmt::print("campaign '{}': {} done now, {} failed, {} already done; database {}\n",
              spec.name, summary.done, summary.failed, summary.already_done, args.db_path);

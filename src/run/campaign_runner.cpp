@@ -17,6 +17,7 @@
 #include "run/log_parser.h"
 #include "run/run_summary.h"
 #include "run/worker_process.h"
+#include "scale/task_store.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 #include "store/results_store.h"
@@ -117,9 +118,16 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
   // every task of an array computes the same split without talking to the others.
   std::vector<const PointRecord*> share;
   const auto to_run = store.points_to_run(campaign_id);
+  std::vector<std::string> done_elsewhere;
+  for (const auto& other : options.skip_done_in) {
+    const auto hashes = done_point_hashes(other);
+    done_elsewhere.insert(done_elsewhere.end(), hashes.begin(), hashes.end());
+  }
   for (std::size_t k = 0; k < records.size(); ++k) {
     if (static_cast<int>(k % options.task_count) != options.task) continue;
-    if (std::find(to_run.begin(), to_run.end(), records[k].hash) == to_run.end()) {
+    if (std::find(to_run.begin(), to_run.end(), records[k].hash) == to_run.end() ||
+        std::find(done_elsewhere.begin(), done_elsewhere.end(), records[k].hash) !=
+            done_elsewhere.end()) {
       ++summary.already_done;
       continue;
     }
@@ -131,7 +139,12 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
                spec.name, records.size(), summary.already_done, share.size(), options.jobs);
   std::fflush(stdout);
 
-  const fs::path work_root = work_root_for(options.db_path);
+  const fs::path work_root =
+      options.work_root.empty() ? work_root_for(options.db_path) : options.work_root;
+  auto publish = [&] {
+    if (!options.publish_path.empty()) publish_snapshot(options.db_path, options.publish_path);
+  };
+  publish();
   auto old_int = std::signal(SIGINT, request_stop);
   auto old_term = std::signal(SIGTERM, request_stop);
   g_stop_signal = 0;
@@ -174,6 +187,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       ++summary.failed;
       outcome = "FAILED: " + reason;
     }
+    publish();
     if (options.show_progress)
       fmt::print("[{}/{}] {} phi={:g} ({:.0f} s): {}\n", w.ordinal, share.size(),
                  w.record.hash, w.record.point.phi, wall, outcome);
@@ -192,6 +206,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         ++summary.failed;
       }
       active.clear();
+      publish();
       summary.interrupted = true;
       break;
     }
@@ -220,6 +235,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
           worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
           (dir / "worker.out").string());
       active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now()});
+      publish();
       if (options.show_progress)
         fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started,
                    share.size(), record.hash, record.point.phi,
@@ -237,10 +253,16 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       }
     }
 
-    if (options.show_progress && !active.empty() &&
-        Clock::now() - last_progress >
-            std::chrono::duration<double>(options.progress_interval_seconds)) {
+    bool beat = false;
+    if (!active.empty() && Clock::now() - last_progress >
+                               std::chrono::duration<double>(options.progress_interval_seconds)) {
       last_progress = Clock::now();
+      beat = true;
+      // Heartbeats: `status` tells a live run from one whose node died (docs/scaling.md).
+      for (auto& w : active) store.heartbeat(w.run_id);
+      publish();
+    }
+    if (options.show_progress && beat) {
       for (auto& w : active) {
         const auto now = Clock::now();
         const double elapsed = std::chrono::duration<double>(now - w.started).count();

@@ -4,6 +4,7 @@
 // LAMMPS logs, and stores each outcome, done or failed, as the worker ends.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "spec/campaign_spec.h"
 
@@ -18,7 +19,15 @@ struct CampaignRunOptions {
   int task = 0;                   // this task takes points k with k % task_count == task
   int task_count = 1;
   bool show_progress = true;
-  double progress_interval_seconds = 10;
+  double progress_interval_seconds = 10;  // progress lines and heartbeats of running rows
+  // Folder of the point folders; empty: work_root_for(db_path). Task databases use the
+  // main database's, so that any task finds a killed point's restart files.
+  std::string work_root;
+  // Other databases (the main one of a task database) whose done points are skipped.
+  std::vector<std::string> skip_done_in;
+  // Non-empty: after every change of db_path (a local file), a snapshot of it is renamed
+  // over this path (the task database on the shared file system, docs/scaling.md).
+  std::string publish_path;
 };
 
 struct CampaignRunSummary {

@@ -401,6 +401,15 @@ std::int64_t ResultsStore::record_fit(const FitRecord& fit) {
   return fit_id;
 }
 
+void ResultsStore::heartbeat(std::int64_t run_id) {
+  std::lock_guard lock(impl_->mutex);
+  impl_->require_writable("heartbeat");
+  auto update = impl_->db.prepare(
+      "UPDATE runs SET heartbeat_at = " RHEO_SQL_NOW " WHERE id = ? AND status = 'running'");
+  update.bind(1, run_id);
+  update.run();
+}
+
 StressSeries ResultsStore::stress_series(std::int64_t run_id) const {
   std::lock_guard lock(impl_->mutex);
   auto statement = impl_->db.prepare(

@@ -107,6 +107,11 @@ class ResultsStore {
   // the fit id. Throws on a point hash that is not stored.
   std::int64_t record_fit(const FitRecord& fit);
 
+  // Sets heartbeat_at of a running run to now (the orchestrator calls it every progress
+  // interval; status calls a running row stale when it is old, docs/scaling.md). A run
+  // that is no longer running is left alone.
+  void heartbeat(std::int64_t run_id);
+
   StressSeries stress_series(std::int64_t run_id) const;
   StatusCounts status_counts(std::int64_t campaign_id) const;
   // One row per campaign: campaign, points, pending, running, abandoned, done, failed.

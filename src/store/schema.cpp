@@ -179,6 +179,16 @@ CREATE TABLE fit_points (
 CREATE INDEX fit_points_by_point ON fit_points(point_hash);
 )sql";
 
+// Version 3 (docs/scaling.md): the orchestrator's heartbeat of a running row, so that a
+// run whose node died shows as stale; and the origin of a row merged from a task database
+// ("<point_hash>@<host>:<pid>:<started_at>" of the task's row), so that merging twice
+// copies nothing twice.
+constexpr std::string_view kSchemaV3Scaling = R"sql(
+ALTER TABLE runs ADD COLUMN heartbeat_at TEXT;
+ALTER TABLE runs ADD COLUMN origin TEXT;
+CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
+)sql";
+
 std::int64_t pragma_int(sqlite::Connection& db, const char* name) {
   return db.scalar_int(std::string("PRAGMA ") + name);
 }
@@ -186,7 +196,7 @@ std::int64_t pragma_int(sqlite::Connection& db, const char* name) {
 }  // namespace
 
 const std::vector<Migration>& schema_migrations() {
-  static const std::vector<Migration> migrations = {{1, kSchemaV1}, {2, kSchemaV2Fits}};
+  static const std::vector<Migration> migrations = {{1, kSchemaV1}, {2, kSchemaV2Fits}, {3, kSchemaV3Scaling}};
   return migrations;
 }
 
