@@ -159,14 +159,17 @@ TEST(SpecErrors, HMinNotBelowHCut) {
 }
 
 TEST(SpecErrors, BoxWithTooFewParticles) {
-  // a/L = 0.2 at phi = 0.5: n = round(3.99) = 4 of each type, 8 < 10.
+  // a/L = 0.2 at phi = 0.5: n = round(3.99) = 4 of each type, 8 < 20.
   expect_error(with_base("a_over_L", 0.2), "base.a_over_L", "0.2",
                "the box holds only 8 particles");
   Json j = valid();
   j["sweep"]["a_over_L"] = {0.068, 0.3};
   expect_error(j, "sweep.a_over_L[1]", "0.3", "only 2 particles");
-  // a/L = 0.19 holds 10 particles at phi = 0.5 (n = 4.65 -> 5): just allowed.
-  EXPECT_NO_THROW(parse_campaign_spec(with_base("a_over_L", 0.19).dump()));
+  // a/L = 0.19 holds 10 particles at phi = 0.5 (n = 4.65 -> 5): below 20, refused;
+  // a/L = 0.14 holds 24 (n = 11.6 -> 12): allowed.
+  expect_error(with_base("a_over_L", 0.19), "base.a_over_L", "0.19",
+               "the box holds only 10 particles");
+  EXPECT_NO_THROW(parse_campaign_spec(with_base("a_over_L", 0.14).dump()));
 }
 
 TEST(SpecErrors, EmptySweepList) {

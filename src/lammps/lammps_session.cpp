@@ -1,10 +1,48 @@
 #include "lammps/lammps_session.h"
 
+#include <cstdio>
+
 #include "input.h"
 #include "lammps.h"
 #include "lammps/register_styles.h"
+#include "library.h"
+#include "update.h"
 
 namespace rheo {
+
+LammpsInstance::LammpsInstance(const std::string& log_file, MPI_Comm comm) {
+  std::vector<std::string> args = {"rheo-campaign", "-nocite", "-screen", "none", "-log",
+                                   log_file};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  auto* lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm);
+  register_styles(lmp);
+  lmp_ = lmp;
+}
+
+LammpsInstance::~LammpsInstance() { delete static_cast<LAMMPS_NS::LAMMPS*>(lmp_); }
+
+void LammpsInstance::file(const std::string& input_file) {
+  static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->input->file(input_file.c_str());
+}
+
+void LammpsInstance::command(const std::string& line) {
+  static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->input->one(line);
+}
+
+double LammpsInstance::compute_scalar(const std::string& id) {
+  void* value = lammps_extract_compute(lmp_, id.c_str(), LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR);
+  return value ? *static_cast<double*>(value) : 0.0;
+}
+
+long long LammpsInstance::current_step() const {
+  return static_cast<long long>(static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->update->ntimestep);
+}
+
+void LammpsInstance::flush_log() {
+  auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+  if (lmp->logfile) std::fflush(lmp->logfile);
+}
 
 void run_lammps_stages(const std::vector<LammpsStage>& stages, MPI_Comm comm) {
   for (const auto& stage : stages) {

@@ -15,6 +15,26 @@ struct LammpsStage {
   std::string log_file;
 };
 
+// One LAMMPS instance with our styles registered, logging to log_file: a thin shell for
+// workers that drive a stage command by command (chunked shear runs, checks after a run).
+class LammpsInstance {
+ public:
+  LammpsInstance(const std::string& log_file, MPI_Comm comm);
+  ~LammpsInstance();
+  LammpsInstance(const LammpsInstance&) = delete;
+  LammpsInstance& operator=(const LammpsInstance&) = delete;
+
+  void file(const std::string& input_file);  // like -in
+  void command(const std::string& line);      // one command, e.g. "run 1000 pre no post no"
+  // Global scalar of a compute, evaluated now (call after a run that used it).
+  double compute_scalar(const std::string& id);
+  long long current_step() const;
+  void flush_log();  // the log file's buffered text, so the worker can read it back
+
+ private:
+  void* lmp_;  // LAMMPS_NS::LAMMPS*
+};
+
 // Runs the stages in order on comm, each in its own LAMMPS instance.
 void run_lammps_stages(const std::vector<LammpsStage>& stages, MPI_Comm comm);
 

@@ -19,6 +19,20 @@ std::string dump_command(std::int64_t every, const char* file) {
   return fmt::format("dump id all custom {} {} id x y z radius", every, file);
 }
 
+// Compression of a dense packing (docs/numerics.md): frictionless contacts while the box
+// shrinks to the target, then a relaxation at fixed volume. Empty for the seed protocol.
+std::string compress_command(const LammpsSettings& s) {
+  if (s.compress_steps <= 0) return "";
+  const std::string l = real(s.box_length);
+  return fmt::format(
+      "pair_coeff * * hooke {} 0 tangential linear_history {} 0 0\n"
+      "fix 3 all deform 1 x final 0 {} y final 0 {} z final 0 {} remap x\n"
+      "run {}\n"
+      "unfix 3\n"
+      "run {}",
+      real(s.k_n), real(s.k_t), l, l, l, s.compress_steps, s.settle_steps);
+}
+
 bool is_plain_number(const std::string& text) {
   static const std::regex number(R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
   return std::regex_match(text, number);
@@ -34,6 +48,12 @@ bool is_generated_line(const std::string& name, const std::string& text) {
     return text.empty() || std::regex_match(text, create_dump);
   }
   if (name == "run_dump_command") return text.empty() || std::regex_match(text, run_dump);
+  static const std::string num = R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)";
+  static const std::regex compress(
+      "pair_coeff \\* \\* hooke " + num + " 0 tangential linear_history " + num +
+      " 0 0\nfix 3 all deform 1 x final 0 " + num + " y final 0 " + num + " z final 0 " +
+      num + " remap x\nrun [1-9][0-9]*\nunfix 3\nrun [0-9]+");
+  if (name == "compress_commands") return text.empty() || std::regex_match(text, compress);
   return false;
 }
 
@@ -60,6 +80,8 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
                                                    const DimensionlessPoint& point) {
   return {
       {"box_length", real(s.box_length)},
+      {"create_box_length", real(s.create_box_length)},
+      {"compress_commands", compress_command(s)},
       {"n_large", integer(s.n_large)},
       {"n_small", integer(s.n_small)},
       {"seed_large", integer(s.seed_large)},

@@ -165,9 +165,15 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
     if (complete) {
       try {
         const auto series = stress_series_from_log(run_log);
-        const auto result = summarise_run(series, w.record.point, w.record.settings);
+        // A run that went unstable (allow_unstable) is failed, never stored as a result.
+        if (auto unstable = instability_reason(series, w.record.settings))
+          throw std::runtime_error(*unstable);
+        auto result = summarise_run(series, w.record.point, w.record.settings);
+        attach_worker_records(result, w.dir.string());
         RunCompletion completion;
-        completion.steps = run_log.blocks.back().loop->steps;
+        // All chunks of a run continued to a target error (docs/numerics.md).
+        completion.steps = series.samples.empty() ? run_log.blocks.back().loop->steps
+                                                  : series.samples.back().step;
         completion.wall_seconds = wall;
         completion.lammps_version = version_from_line(run_log.version_line);
         store.finish_run(w.run_id, series, result, completion);
@@ -177,9 +183,13 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
                                : "done, eta_r undefined";
         if (!result.quality_flags.empty()) outcome += " [" + result.quality_flags + "]";
       } catch (const std::exception& e) {
-        store.fail_run(w.run_id, fmt::format("could not store the run: {}", e.what()));
+        const std::string what = e.what();
+        const std::string reason = what.rfind("numerically unstable", 0) == 0
+                                       ? what
+                                       : "could not store the run: " + what;
+        store.fail_run(w.run_id, reason);
         ++summary.failed;
-        outcome = fmt::format("FAILED: could not store the run: {}", e.what());
+        outcome = "FAILED: " + reason;
       }
     } else {
       const std::string reason = failure_reason(w.dir, exit);

@@ -224,8 +224,27 @@ StressSeries stress_series_from_log(const ParsedLog& log, const StressLogOptions
     }
     StressSeries series;
     if (block->rows.empty()) return series;
-    const auto& first = block->rows.front();
-    for (const auto& row : block->rows) {
+    // A shear run continued in chunks (`run N pre no post no`, target_error) prints one
+    // block per chunk, each starting with the last row of the one before: join them.
+    auto start = block;
+    while (step && std::next(start) != log.blocks.rend()) {
+      const auto& before = *std::next(start);
+      if (before.columns != start->columns || before.rows.empty() || start->rows.empty() ||
+          before.rows.back()[*step] != start->rows.front()[*step])
+        break;
+      ++start;
+    }
+    std::vector<const std::vector<double>*> rows;
+    for (auto b = start;; --b) {
+      for (std::size_t r = 0; r < b->rows.size(); ++r) {
+        if (r == 0 && !rows.empty() && (*rows.back())[*step] == b->rows[0][*step]) continue;
+        rows.push_back(&b->rows[r]);
+      }
+      if (b == block) break;
+    }
+    const auto& first = *rows.front();
+    for (const auto* row_pointer : rows) {
+      const auto& row = *row_pointer;
       StressSample sample;
       sample.time = row[*time] - first[*time];
       sample.step = step ? std::llround(row[*step] - first[*step])

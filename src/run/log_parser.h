@@ -70,7 +70,9 @@ struct StressLogOptions {
 
 // The stress series of the LAST block that has the columns Time and c_<id>[1..6] (the
 // shear run; earlier blocks are the packing stage). Step and time are counted from the
-// block's first row, which LAMMPS prints at the start of the run. Throws
+// block's first row, which LAMMPS prints at the start of the run. Blocks just before it
+// with the same columns whose last Step is its first (a run continued in chunks) are
+// joined to it, the repeated row once. Throws
 // std::runtime_error when no block has those columns, or when Step is missing and no
 // timestep is given.
 StressSeries stress_series_from_log(const ParsedLog& log, const StressLogOptions& options = {});

@@ -1,6 +1,10 @@
 #include "run/run_summary.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +14,7 @@
 namespace rheo {
 
 namespace {
+constexpr double kMaxNegativeStressFraction = 0.05;
 nlohmann::json value_json(const analysis::MeanWithError& v) {
   auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; };
   return {{"mean", finite_or_null(v.mean)}, {"std_error", finite_or_null(v.std_error)}};
@@ -18,6 +23,52 @@ std::optional<double> finite(double x) {
   return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
 }
 }  // namespace
+
+std::optional<std::string> instability_reason(const StressSeries& series,
+                                              const LammpsSettings& settings) {
+  const double limit = settings.k_n / (settings.radius_small * settings.radius_small);
+  for (const auto& sample : series.samples) {
+    for (std::size_t k = 0; k < 6; ++k) {
+      const double p = sample.pressure[k];
+      if (!std::isfinite(p) || std::abs(p) > limit) {
+        return fmt::format("numerically unstable: stress component {} = {} at step {} "
+                           "(strain {:.4g}) is {}; timestep {} vs stability limit {:.3g}",
+                           k + 1, p, sample.step, sample.time * settings.shear_rate,
+                           std::isfinite(p) ? fmt::format("above k_n/a^2 = {:g}", limit)
+                                            : std::string("not finite"),
+                           settings.timestep, settings.stability_timestep);
+      }
+    }
+  }
+  // All forces but the contact springs dissipate, so a sheared suspension takes up work:
+  // its shear stress stays positive. An integrator that pumps energy (a timestep beyond
+  // the lubrication limit, docs/numerics.md) makes it change sign; stable runs of the
+  // timestep scan never had a negative sample after the first 10 % of the strain.
+  const std::size_t n = series.samples.size();
+  const std::size_t skip = n / 10;
+  std::size_t negative = 0;
+  for (std::size_t i = skip; i < n; ++i) negative += series.samples[i].pressure[3] > 0;
+  const double fraction = n > skip ? static_cast<double>(negative) / (n - skip) : 0;
+  if (n - skip >= 20 && fraction > kMaxNegativeStressFraction) {
+    return fmt::format("numerically unstable: the shear stress is negative in {:.0f} % of "
+                       "the samples (a stable run stays positive); timestep {} vs "
+                       "stability limit {:.3g}",
+                       100 * fraction, settings.timestep, settings.stability_timestep);
+  }
+  return std::nullopt;
+}
+
+void attach_worker_records(PointResult& result, const std::string& point_dir) {
+  nlohmann::json record = nlohmann::json::parse(result.analysis_json, nullptr, false);
+  if (record.is_discarded()) return;
+  for (const char* name : {"creation", "stop"}) {
+    std::ifstream in(std::filesystem::path(point_dir) / (std::string(name) + ".json"));
+    if (!in) continue;
+    const auto value = nlohmann::json::parse(in, nullptr, false);
+    if (!value.is_discarded()) record[name] = value;
+  }
+  result.analysis_json = record.dump();
+}
 
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings) {

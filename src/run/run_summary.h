@@ -2,12 +2,26 @@
 // From a finished shear run's stress series to the averages stored for its point: the
 // steady-state analysis of src/analysis, its quality flags, and a JSON record of every
 // quantity with its standard error.
+#include <optional>
+#include <string>
+
 #include "run/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
 #include "store/results_store.h"
 
 namespace rheo {
+
+// Why a stress series cannot be a physical result (a run that went numerically unstable):
+// a non-finite component, or a stress above k_n / a^2 (the contact stress of overlaps as
+// deep as a radius), or a shear stress (-P_xy) negative in more than 5 % of the samples
+// after the first 10 % (a dissipative suspension takes up work). Empty when fine.
+std::optional<std::string> instability_reason(const StressSeries& series,
+                                              const LammpsSettings& settings);
+
+// The worker's records in a point folder (creation.json: overlap and cost of the packing;
+// stop.json: why the shear run stopped), merged into result.analysis_json.
+void attach_worker_records(PointResult& result, const std::string& point_dir);
 
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings);

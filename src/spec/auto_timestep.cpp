@@ -7,9 +7,6 @@ namespace rheo {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Fractions of the two time scales that one step may take (provisional, see header).
-constexpr double kLubricationFraction = 0.05;
-constexpr double kContactFraction = 1.0 / 50.0;
 
 double sphere_mass(double radius, double density) {
   return density * 4.0 / 3.0 * kPi * radius * radius * radius;
@@ -36,21 +33,37 @@ double contact_time(double reduced_mass, double k_n) {
   return kPi * std::sqrt(reduced_mass / k_n);
 }
 
-double auto_timestep(const TimestepScales& scales) {
+TimeScales time_scales(const TimestepScales& scales) {
   const double radii[2] = {scales.radius_small, scales.radius_large};
-  double dt = INFINITY;
+  TimeScales t{INFINITY, INFINITY, INFINITY};
   for (int i = 0; i < 2; ++i) {
+    const double m_i = sphere_mass(radii[i], scales.density);
+    if (scales.fluid_viscosity > 0)
+      t.drag = std::min(t.drag, m_i / (6 * kPi * scales.fluid_viscosity * radii[i]));
     for (int j = i; j < 2; ++j) {
-      const double m_i = sphere_mass(radii[i], scales.density);
       const double m_j = sphere_mass(radii[j], scales.density);
       const double reduced_mass = m_i * m_j / (m_i + m_j);
       const double resistance =
           squeeze_resistance(radii[i], radii[j], scales.fluid_viscosity, scales.h_min);
-      dt = std::min(dt, kLubricationFraction * reduced_mass / resistance);
-      dt = std::min(dt, kContactFraction * contact_time(reduced_mass, scales.k_n));
+      if (resistance > 0) t.lubrication = std::min(t.lubrication, reduced_mass / resistance);
+      t.contact = std::min(t.contact, contact_time(reduced_mass, scales.k_n));
     }
   }
+  return t;
+}
+
+double auto_timestep(const TimestepScales& scales) {
+  const TimeScales t = time_scales(scales);
+  const double dt = std::min({kLubricationAccuracyFraction * t.lubrication,
+                              kContactAccuracyFraction * t.contact,
+                              kDragAccuracyFraction * t.drag});
   return floor_to_significant_digits(dt, 3);
+}
+
+double stability_limit_timestep(const TimestepScales& scales) {
+  const TimeScales t = time_scales(scales);
+  return std::min({kLubricationStabilityFraction * t.lubrication,
+                   kContactStabilityFraction * t.contact, kDragStabilityFraction * t.drag});
 }
 
 }  // namespace rheo

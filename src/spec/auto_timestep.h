@@ -1,7 +1,7 @@
 #pragma once
-// PROVISIONAL automatic timestep for `"timestep": "auto"`. A later issue derives the rule
-// from a measured accuracy study; until then this is a conservative stability bound. It
-// lives in its own file so it can be replaced without touching the mapping.
+// Automatic timestep for `"timestep": "auto"` and the stability limit that refuses an
+// explicit timestep. The safety factors are measured, not guessed: docs/numerics.md gives
+// the scan (phi = 0.5 and 0.55, N ~ 200) they come from.
 namespace rheo {
 
 // Leading-order squeeze resistance X_A = 6 pi eta a_i X^A_11 of two spheres at surface
@@ -20,8 +20,29 @@ struct TimestepScales {
   double h_min = 0.001;
 };
 
-// dt = min over the three pair types of 0.05 m_eff / X_A(h_min) and contact time / 50,
-// rounded down to 3 significant digits so the rendered input holds exactly this value.
+// The three time scales of the shear run, each the minimum over the pair types
+// (1,1), (1,r), (r,r) (or the particle sizes, for drag).
+struct TimeScales {
+  double lubrication = 0;  // m_eff / X_A(h_min)
+  double contact = 0;      // pi sqrt(m_eff / k_n)
+  double drag = 0;         // m / (6 pi eta_f a)
+};
+TimeScales time_scales(const TimestepScales& scales);
+
+// Measured safety factors (docs/numerics.md, "Timestep").
+constexpr double kLubricationAccuracyFraction = 0.4;   // auto: dt = 0.4 m_eff/X_A
+constexpr double kContactAccuracyFraction = 1.0 / 50;  // auto: dt <= t_c / 50
+constexpr double kDragAccuracyFraction = 0.1;          // auto: dt <= 0.1 m / 6 pi eta a
+constexpr double kLubricationStabilityFraction = 0.8;  // refused above 0.8 m_eff/X_A
+constexpr double kContactStabilityFraction = 1.0 / 25; // refused above t_c / 25
+constexpr double kDragStabilityFraction = 1.0;         // refused above m / 6 pi eta a
+
+// dt = min(0.4 m_eff/X_A, t_c/50, 0.1 m/(6 pi eta a)), rounded down to 3 significant
+// digits so the rendered input holds exactly this value.
 double auto_timestep(const TimestepScales& scales);
+
+// Largest explicit timestep accepted without "allow_unstable": above it the scan saw runs
+// blow up or drift by more than their statistical error.
+double stability_limit_timestep(const TimestepScales& scales);
 
 }  // namespace rheo

@@ -13,7 +13,9 @@ namespace rheo {
 namespace {
 
 constexpr std::int64_t kMaxInt32 = 2147483647;  // LAMMPS: seeds and `run N` are int
-constexpr std::int64_t kMinParticles = 10;
+// Below 20 particles the box is a few diameters wide: each particle meets its own periodic
+// images, and the stress is a box artefact (docs/numerics.md, hard cases).
+constexpr std::int64_t kMinParticles = 20;
 // Far beyond what one core shears in a useful time; mostly catches a misplaced exponent.
 constexpr std::int64_t kMaxParticles = 10000000;
 
@@ -99,6 +101,24 @@ void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                                  "stiffness_number or timestep",
                                  settings.run_steps, settings.timestep,
                                  settings.shear_rate, kMaxInt32));
+  }
+  if (point.timestep && !point.allow_unstable && settings.timestep > settings.stability_timestep) {
+    throw InputError(field("timestep"), fmt::format("{}", *point.timestep),
+                     fmt::format("above the stability limit {:.3g} of this point "
+                                 "(docs/numerics.md); use \"auto\" ({:.3g}), a timestep "
+                                 "<= {:.3g}, or \"allow_unstable\": true",
+                                 settings.stability_timestep, [&] {
+                                   DimensionlessPoint automatic = point;
+                                   automatic.timestep.reset();
+                                   return map_to_lammps(automatic).timestep;
+                                 }(),
+                                 settings.stability_timestep));
+  }
+  if (point.target_error > 0 && point.max_strain > 0 && point.max_strain < point.strain) {
+    throw InputError(field("max_strain"), fmt::format("{}", point.max_strain),
+                     fmt::format("must be >= strain (= {}): the run first shears `strain`, "
+                                 "then continues up to max_strain",
+                                 point.strain));
   }
   if (settings.create_steps > kMaxInt32) {
     throw InputError(field("timestep"),

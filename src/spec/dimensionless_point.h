@@ -21,6 +21,10 @@ struct DimensionlessPoint {
   std::int64_t seed = 123456;   // RNG seed of the packing (seed, seed + 1 for the types)
   int replica = 0;              // replica index; replicas use distinct seeds
   std::int64_t dump_every = 0;  // particle dump interval in steps; 0 = no dump files
+  // Numerics (docs/numerics.md). Non-default values only enter the point's identity.
+  bool allow_unstable = false;  // accept an explicit timestep above the stability limit
+  double target_error = 0;      // relative std error of eta_r to stop at; 0 = fixed strain
+  double max_strain = 0;        // cap on the strain with target_error; 0 = 10 x strain
 };
 
 }  // namespace rheo

@@ -52,18 +52,15 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   s.h_min = point.h_min * a;
   s.h_cut = point.h_cut * a;
 
-  if (point.timestep) {
-    s.timestep = *point.timestep;
-  } else {
-    TimestepScales scales;
-    scales.radius_small = a;
-    scales.radius_large = s.radius_large;
-    scales.density = s.density;
-    scales.k_n = s.k_n;
-    scales.fluid_viscosity = s.fluid_viscosity;
-    scales.h_min = s.h_min;
-    s.timestep = auto_timestep(scales);
-  }
+  TimestepScales scales;
+  scales.radius_small = a;
+  scales.radius_large = s.radius_large;
+  scales.density = s.density;
+  scales.k_n = s.k_n;
+  scales.fluid_viscosity = s.fluid_viscosity;
+  scales.h_min = s.h_min;
+  s.stability_timestep = stability_limit_timestep(scales);
+  s.timestep = point.timestep ? *point.timestep : auto_timestep(scales);
 
   // The creation stage has no lubrication; its step only has to resolve the contact of
   // the lightest (small-small) pair. An explicit timestep is also used for creation (as
@@ -75,6 +72,13 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
   s.create_thermo_every = std::max<std::int64_t>(
       1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));
+
+  s.create_box_length = s.box_length;
+  if (point.phi > kCompressAbovePhi) {
+    s.create_box_length = std::cbrt(static_cast<double>(n) * pair_volume / kCreatePhi);
+    s.compress_steps = saturating_round(kCompressDuration / s.create_timestep);
+    s.settle_steps = saturating_round(kSettleDuration / s.create_timestep);
+  }
 
   const double strain_per_step = s.shear_rate * s.timestep;
   s.run_steps = saturating_round(point.strain / strain_per_step);

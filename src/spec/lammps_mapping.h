@@ -14,6 +14,16 @@ inline constexpr double kCreateDuration = 100.0;
 inline constexpr double kStressOutputStrain = 0.001;
 // Number of thermo lines the creation stage prints (the seed: 1e6 steps / 10000).
 inline constexpr double kCreateThermoLines = 100.0;
+// Packings denser than this are not made by random insertion at the target phi (which
+// jams with deep overlaps near random close packing) but inserted at kCreatePhi, relaxed,
+// compressed to phi frictionlessly over kCompressDuration and relaxed at fixed volume for
+// kSettleDuration (time units), docs/numerics.md. The seed's phi = 0.5 is made as in the seed.
+inline constexpr double kCompressAbovePhi = 0.5;
+inline constexpr double kCreatePhi = 0.3;
+inline constexpr double kCompressDuration = 100.0;
+inline constexpr double kSettleDuration = 50.0;
+// Largest contact overlap (units of the small radius a) a created packing may keep.
+inline constexpr double kMaxCreationOverlap = 0.01;
 
 LammpsSettings map_to_lammps(const DimensionlessPoint& point);
 

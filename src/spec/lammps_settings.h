@@ -28,9 +28,15 @@ struct LammpsSettings {
   double h_cut = 0;
 
   double timestep = 0;
+  double stability_timestep = 0;  // largest timestep accepted without allow_unstable
   double create_timestep = 0;  // timestep of the creation stage (no lubrication)
   std::int64_t create_steps = 0;
   std::int64_t create_thermo_every = 0;  // thermo interval of the creation stage
+  // Creation by compression (phi > kCompressAbovePhi): insertion box and step counts; the
+  // insertion box equals box_length and both counts are 0 otherwise.
+  double create_box_length = 0;
+  std::int64_t compress_steps = 0;
+  std::int64_t settle_steps = 0;
   std::int64_t run_steps = 0;
   std::int64_t thermo_every = 0;  // output interval of the stress, in steps
   std::int64_t seed_large = 0;    // create_atoms seed of type 1

@@ -62,6 +62,12 @@ const std::vector<ParameterKey>& parameter_keys() {
        "LAMMPS random seeds are positive 32-bit integers"},
       {"dump_every", K::integer, false, 0, false, kMaxInt32, false,
        "steps between particle dumps, 0 for none"},
+      {"allow_unstable", K::boolean, false, 0, false, 1, false,
+       "true accepts an explicit timestep above the stability limit"},
+      {"target_error", K::real, false, 0, false, 1, true,
+       "relative standard error of eta_r at which the shear run stops, 0 for none"},
+      {"max_strain", K::real, false, 0, false, kInf, false,
+       "largest total strain with target_error, 0 for 10 x strain"},
   };
   return keys;
 }
@@ -93,6 +99,11 @@ ParameterValue parse_parameter_value(const ParameterKey& key,
   if (key.kind == ParameterKind::real_or_auto && json.is_string()) {
     if (json.get<std::string>() == "auto") return std::nullopt;
     throw InputError(field, text, "must be a number > 0 or \"auto\"");
+  }
+  if (key.kind == ParameterKind::boolean) {
+    if (json.is_boolean()) return json.get<bool>() ? 1.0 : 0.0;
+    throw InputError(field, text, fmt::format("must be true or false, not a {}",
+                                              json.type_name()));
   }
   if (!json.is_number()) {
     const char* expected = key.kind == ParameterKind::integer        ? "an integer"
@@ -129,6 +140,9 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "timestep") point.timestep = value;
   else if (key == "seed") point.seed = static_cast<std::int64_t>(x);
   else if (key == "dump_every") point.dump_every = static_cast<std::int64_t>(x);
+  else if (key == "allow_unstable") point.allow_unstable = x != 0;
+  else if (key == "target_error") point.target_error = x;
+  else if (key == "max_strain") point.max_strain = x;
   else throw std::logic_error("set_parameter: no key " + key);
 }
 

@@ -14,6 +14,7 @@ enum class ParameterKind {
   real,          // finite JSON number
   integer,       // JSON number with an integral value
   real_or_auto,  // finite JSON number or the string "auto" (timestep)
+  boolean,       // JSON true or false (held as 1 or 0)
 };
 
 // One value of a key: a number, or empty for "auto". Integers are below 2^31 in magnitude

@@ -42,8 +42,14 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
       {"strain", canonical_real(p.strain)},
       {"timestep", p.timestep ? canonical_real(*p.timestep) : std::string("\"auto\"")},
   };
+  // Keys added after the first release enter only with non-default values, so the hashes
+  // of existing points (and their stored results) stay valid.
+  auto all = fields;
+  if (p.allow_unstable) all["allow_unstable"] = "true";
+  if (p.target_error != 0) all["target_error"] = canonical_real(p.target_error);
+  if (p.max_strain != 0) all["max_strain"] = canonical_real(p.max_strain);
   std::string text = "{";
-  for (const auto& [key, value] : fields) {
+  for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
     text += '"' + key + "\":" + value;
   }
@@ -78,6 +84,9 @@ nlohmann::json point_to_json(const DimensionlessPoint& p) {
   j["seed"] = p.seed;
   j["replica"] = p.replica;
   j["dump_every"] = p.dump_every;
+  if (p.allow_unstable) j["allow_unstable"] = true;
+  if (p.target_error != 0) j["target_error"] = p.target_error;
+  if (p.max_strain != 0) j["max_strain"] = p.max_strain;
   return j;
 }
 
