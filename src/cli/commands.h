@@ -61,6 +61,17 @@ struct SeriesArgs {
 };
 int series_command(const SeriesArgs& args);
 
+struct ConvergenceArgs {
+  std::string spec_path;
+  std::string point;  // index in the spec's point order, or a point hash
+  std::string db_path;
+  std::string plot;
+  double tolerance = 0.03;
+  int jobs = 1;
+  bool quiet = false;
+};
+int convergence_command(const ConvergenceArgs& args);
+
 // `array SPEC --scheduler slurm --db MAIN ...` (src/cli/array_command.cpp)
 struct ArrayArgs {
   std::string spec_path;

@@ -109,6 +109,20 @@ int main(int argc, char** argv) {
   series_cmd->add_option("--point", series.point_hash, "point hash")->required();
   series_cmd->add_option("--plot", series.plot, "figure file (.png or .svg)");
 
+  ConvergenceArgs conv;
+  auto* conv_cmd = app.add_subcommand(
+      "convergence", "error against cost over a ladder of numerical settings for one point");
+  conv_cmd->add_option("spec", conv.spec_path, "campaign spec (JSON)")->required();
+  conv_cmd->add_option("--point", conv.point, "point index (spec order) or hash")->required();
+  conv_cmd->add_option("--db", conv.db_path, "SQLite results database")
+      ->default_val("convergence.db");
+  conv_cmd->add_option("--plot", conv.plot, "figure file (.png or .svg)");
+  conv_cmd->add_option("--tolerance", conv.tolerance, "relative error accepted")
+      ->default_val(0.03);
+  conv_cmd->add_option("--jobs", conv.jobs, "points run at once")
+      ->default_val(1)->check(CLI::PositiveNumber);
+  conv_cmd->add_flag("--quiet", conv.quiet, "no progress lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -125,6 +139,7 @@ int main(int argc, char** argv) {
     if (*merge_cmd) return merge_command(merge);
     if (*flow_cmd) return flow_curve_command(flow);
     if (*series_cmd) return series_command(series);
+    if (*conv_cmd) return convergence_command(conv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "rheo-campaign: invalid input: %s\n", e.what());
     return 2;

@@ -1,0 +1,280 @@
+// `rheo-campaign convergence SPEC --point INDEX|HASH [--plot FILE] [--db PATH]
+//                           [--tolerance T] [--jobs N]`
+//
+// For one point of SPEC: a ladder of numerical settings, one factor at a time (timestep,
+// stiffness number, Stokes number, particle number), plus a reference that takes the
+// finest value of every factor. All of it runs through the normal runner into a database
+// (campaigns "<name>-conv-<hash>-<axis>"), so a second call reuses the done runs. Reports
+// per setting: eta_r, its error against the reference with the combined statistical error,
+// and the wall time per strain unit; marks the Pareto front of (cost, |error|) and
+// recommends the cheapest setting within the tolerance. docs/numerics.md.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/gnuplot_figure.h"
+#include "cli/commands.h"
+#include "run/campaign_runner.h"
+#include "run/worker_process.h"
+#include "spec/auto_timestep.h"
+#include "spec/campaign_spec.h"
+#include "spec/input_error.h"
+#include "spec/lammps_mapping.h"
+#include "spec/point_hash.h"
+#include "store/db_path.h"
+#include "store/read_only_query.h"
+
+namespace fs = std::filesystem;
+
+namespace rheo::cli {
+namespace {
+
+struct Rung {
+  std::string axis;   // "base", "timestep", "stiffness_number", "stokes_number", "N", "reference"
+  std::string label;  // e.g. "dt = 0.0227 tau_lub"
+  DimensionlessPoint point;
+  std::string hash;
+  // filled from the database
+  bool done = false;
+  double eta_r = NAN, eta_r_err = NAN, wall = NAN, strain = NAN;
+  double error = NAN, error_err = NAN, cost = NAN;
+  bool pareto = false;
+};
+
+// Lubrication relaxation time m_eff/X_A(h_min) of the point (the timestep unit).
+double lubrication_time(const DimensionlessPoint& p) {
+  const LammpsSettings s = map_to_lammps(p);
+  TimestepScales scales;
+  scales.radius_large = s.radius_large;
+  scales.fluid_viscosity = s.fluid_viscosity;
+  scales.h_min = s.h_min;
+  return time_scales(scales).lubrication;
+}
+
+double round3(double x) { return std::stod(fmt::format("{:.3g}", x)); }
+
+nlohmann::ordered_json point_base_json(const DimensionlessPoint& p) {
+  nlohmann::ordered_json j;
+  j["a_over_L"] = p.a_over_L;
+  j["stiffness_number"] = p.stiffness_number;
+  j["stokes_number"] = p.stokes_number;
+  j["mu"] = p.mu;
+  j["phi"] = p.phi;
+  j["strain"] = p.strain;
+  j["size_ratio"] = p.size_ratio;
+  j["kt_over_kn"] = p.kt_over_kn;
+  j["h_min"] = p.h_min;
+  j["h_cut"] = p.h_cut;
+  if (p.timestep) j["timestep"] = *p.timestep; else j["timestep"] = "auto";
+  j["seed"] = p.seed;
+  if (p.allow_unstable) j["allow_unstable"] = true;
+  return j;
+}
+
+std::vector<Rung> ladder(const DimensionlessPoint& base) {
+  std::vector<Rung> rungs;
+  DimensionlessPoint b = base;
+  b.replica = 0;
+  b.target_error = 0;
+  b.max_strain = 0;
+  b.dump_every = 0;
+  rungs.push_back({"base", "the point as given", b});
+  // Timestep: fractions of m_eff/X_A down to the seed's 1e-4 scaled by it (0.0227).
+  const double tau = lubrication_time(b);
+  for (double c : {0.2, 0.05, 0.0227}) {
+    Rung r{"timestep", fmt::format("dt = {:g} m/X_A", c), b};
+    r.point.timestep = round3(c * tau);
+    r.point.allow_unstable = true;  // 0.2 is within the limit; kept explicit for clarity
+    rungs.push_back(r);
+  }
+  // Stiffness and Stokes numbers: a factor 3 below (stiffer, less inertia) each; the
+  // finer run keeps the strain, so it costs about 3x more steps.
+  {
+    Rung r{"stiffness_number", fmt::format("stiffness {:g}", b.stiffness_number / 3), b};
+    r.point.stiffness_number = b.stiffness_number / 3;
+    rungs.push_back(r);
+  }
+  {
+    Rung r{"stokes_number", fmt::format("Stokes {:g}", b.stokes_number / 3), b};
+    r.point.stokes_number = b.stokes_number / 3;
+    rungs.push_back(r);
+  }
+  {  // N from ~200 up: twice the particles.
+    Rung r{"N", "2 x N", b};
+    r.point.a_over_L = b.a_over_L / std::cbrt(2.0);
+    rungs.push_back(r);
+  }
+  Rung ref{"reference", "finest of every factor", b};
+  ref.point.stiffness_number = b.stiffness_number / 3;
+  ref.point.stokes_number = b.stokes_number / 3;
+  ref.point.a_over_L = b.a_over_L / std::cbrt(2.0);
+  ref.point.timestep = round3(0.0227 * lubrication_time(ref.point));
+  ref.point.allow_unstable = true;
+  rungs.push_back(ref);
+  for (auto& r : rungs) {
+    // Explicit timesteps below the limit need no allow_unstable: drop it when not needed.
+    if (r.point.timestep && *r.point.timestep <= map_to_lammps(r.point).stability_timestep)
+      r.point.allow_unstable = false;
+    r.hash = point_hash(r.point);
+  }
+  return rungs;
+}
+
+double number(const QueryValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  return NAN;
+}
+
+}  // namespace
+
+int convergence_command(const ConvergenceArgs& args) {
+  const CampaignSpec spec = load_campaign_spec(args.spec_path);
+  const auto points = spec.points();
+  const DimensionlessPoint* chosen = nullptr;
+  if (!args.point.empty() &&
+      std::all_of(args.point.begin(), args.point.end(), [](char c) { return std::isdigit(c); }) &&
+      args.point.size() < 16) {
+    const std::size_t index = std::stoul(args.point);
+    if (index < points.size()) chosen = &points[index];
+  }
+  for (const auto& p : points) {
+    if (!chosen && point_hash(p) == args.point) chosen = &p;
+  }
+  if (!chosen)
+    throw InputError("--point", args.point,
+                     fmt::format("not an index 0..{} or a point hash of {}", points.size() - 1,
+                                 args.spec_path));
+  check_writable_db_path(args.db_path);
+
+  std::vector<Rung> rungs = ladder(*chosen);
+  const std::string stem = fmt::format("{}-conv-{}", spec.name, rungs.front().hash);
+
+  // One single-point campaign per rung: the ladder is not a Cartesian product.
+  const fs::path spec_dir = fs::path(work_root_for(args.db_path)) / "convergence-specs";
+  fs::create_directories(spec_dir);
+  std::size_t failed = 0;
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    nlohmann::ordered_json j;
+    j["name"] = fmt::format("{}-{}", stem, k);
+    j["description"] = fmt::format("convergence ladder of {}: {}", rungs.front().hash,
+                                   rungs[k].label);
+    j["base"] = point_base_json(rungs[k].point);
+    const fs::path file = spec_dir / (j["name"].get<std::string>() + ".json");
+    std::ofstream(file) << j.dump(2) << "\n";
+    const CampaignSpec rung_spec = load_campaign_spec(file.string());
+    CampaignRunOptions options;
+    options.db_path = args.db_path;
+    options.template_dir = template_dir();
+    options.worker_executable = self_executable_path();
+    options.jobs = args.jobs;
+    options.show_progress = !args.quiet;
+    const auto summary = run_campaign(rung_spec, j.dump(2), options);
+    failed += summary.failed;
+    if (summary.interrupted) return 130;
+  }
+
+  for (auto& r : rungs) {
+    const auto q = run_read_only_query(
+        args.db_path,
+        fmt::format("SELECT eta_r, eta_r_err, wall_seconds, strain, status FROM results "
+                    "WHERE point_hash = '{}' LIMIT 1",
+                    r.hash));
+    if (q.rows.empty()) continue;
+    const auto& row = q.rows.front();
+    r.done = std::holds_alternative<std::string>(row[4]) &&
+             std::get<std::string>(row[4]) == "done";
+    r.eta_r = number(row[0]);
+    r.eta_r_err = number(row[1]);
+    r.wall = number(row[2]);
+    r.strain = number(row[3]);
+    r.cost = r.wall / r.strain;
+  }
+  const Rung& ref = rungs.back();
+  for (auto& r : rungs) {
+    if (!r.done || !ref.done) continue;
+    r.error = (r.eta_r - ref.eta_r) / ref.eta_r;
+    r.error_err = (&r == &ref) ? r.eta_r_err / ref.eta_r
+                               : std::hypot(r.eta_r_err, ref.eta_r_err) / ref.eta_r;
+  }
+  // Pareto front over the non-reference rungs: no other rung is both cheaper and closer.
+  for (auto& r : rungs) {
+    if (&r == &ref || !std::isfinite(r.error)) continue;
+    r.pareto = std::none_of(rungs.begin(), rungs.end() - 1, [&](const Rung& o) {
+      return &o != &r && std::isfinite(o.error) && o.cost <= r.cost &&
+             std::abs(o.error) <= std::abs(r.error) &&
+             (o.cost < r.cost || std::abs(o.error) < std::abs(r.error));
+    });
+  }
+  const Rung* best = nullptr;
+  for (const auto& r : rungs) {
+    if (&r == &ref || !std::isfinite(r.error)) continue;
+    // Within tolerance, or indistinguishable from the reference (2 combined errors).
+    const bool ok = std::abs(r.error) <= args.tolerance || std::abs(r.error) <= 2 * r.error_err;
+    if (ok && (!best || r.cost < best->cost)) best = &r;
+  }
+
+  fmt::print("\nconvergence of point {} (phi = {:g}, mu = {:g}); reference: {}\n",
+             rungs.front().hash, chosen->phi, chosen->mu, ref.label);
+  fmt::print("{:<18} {:<26} {:>10} {:>9} {:>9} {:>9} {:>11} {}\n", "axis", "setting",
+             "dt", "eta_r", "+-", "error", "+-", "s/strain");
+  for (const auto& r : rungs) {
+    const double dt = map_to_lammps(r.point).timestep;
+    fmt::print("{:<18} {:<26} {:>10.3g} {:>9.4g} {:>9.2g} {:>+9.3f} {:>11.3f} {:.1f}{}{}\n",
+               r.axis, r.label, dt, r.eta_r, r.eta_r_err, r.error, r.error_err, r.cost,
+               r.pareto ? "  pareto" : "", &r == best ? "  <- recommended" : "");
+  }
+  if (best)
+    fmt::print("recommended: {} ({}), |error| {:.3f} <= tolerance {:.3f} or 2 sigma, "
+               "{:.1f} s per strain unit\n",
+               best->label, best->hash, std::abs(best->error), args.tolerance, best->cost);
+  else
+    fmt::print("no setting is within the tolerance {:.3f} of the reference\n", args.tolerance);
+
+  if (!args.plot.empty()) {
+    analysis::GnuplotFigure figure(args.plot);
+    std::string all, front, rec;
+    for (const auto& r : rungs) {
+      if (&r == &ref || !std::isfinite(r.error)) continue;
+      const double e = std::max(std::abs(r.error), 1e-4);
+      all += fmt::format("{} {} {} \"{}\"\n", r.cost, e, r.error_err, r.label);
+      if (r.pareto) front += fmt::format("{} {}\n", r.cost, e);
+      if (&r == best) rec += fmt::format("{} {}\n", r.cost, e);
+    }
+    std::vector<std::pair<double, double>> f;
+    std::istringstream in(front);
+    for (double x, y; in >> x >> y;) f.emplace_back(x, y);
+    std::sort(f.begin(), f.end());
+    front.clear();
+    for (const auto& [x, y] : f) front += fmt::format("{} {}\n", x, y);
+    if (all.empty()) all = "1 1 0 \"none\"\n";
+    if (front.empty()) front = "1 1\n";
+    if (rec.empty()) rec = "1 1\n";
+    const std::string d_all = figure.data("all.dat", all);
+    const std::string d_front = figure.data("front.dat", front);
+    const std::string d_rec = figure.data("rec.dat", rec);
+    figure.render(fmt::format(
+        "set logscale xy\nset xlabel 'wall seconds per strain unit'\n"
+        "set ylabel '|eta_r - eta_r,ref| / eta_r,ref'\nset key top right\n"
+        "set title {}\n"
+        "plot {} using 1:2:3 with yerrorbars pt 7 title 'settings (error bar: combined "
+        "statistical)', '' using 1:2:4 with labels offset 1,1 font ',9' notitle, "
+        "{} using 1:2 with lines lw 2 title 'Pareto front', "
+        "{} using 1:2 with points pt 6 ps 3 lw 2 title 'recommended', "
+        "{} with lines dt 2 title 'tolerance'\n",
+        analysis::gnuplot_quote(fmt::format("convergence of {} (phi = {:g})",
+                                            rungs.front().hash, chosen->phi)),
+        d_all, d_front, d_rec, args.tolerance));
+    fmt::print("plot written to {}\n", args.plot);
+  }
+  return failed > 0 ? 1 : 0;
+}
+
+}  // namespace rheo::cli
