@@ -13,7 +13,30 @@
 
 #include <fmt/format.h>
 
+extern char** environ;
+
 namespace rheo {
+namespace {
+
+// A worker must never join the MPI job of its orchestrator: under `mpirun -np K
+// rheo-campaign run` (ensemble mode) the orchestrator inherits Open MPI's and PMIx's
+// variables, which would make each worker's MPI_Init (or its own mpirun) attach to the
+// outer job. Remove them; the worker starts as a singleton or under its own mpirun.
+void forget_outer_mpi_job() {
+  std::vector<std::string> names;
+  for (char** e = environ; e && *e; ++e) {
+    const std::string entry(*e);
+    for (const char* prefix : {"OMPI_", "PMIX_", "PRTE_", "OPAL_"}) {
+      if (entry.rfind(prefix, 0) == 0) {
+        names.push_back(entry.substr(0, entry.find('=')));
+        break;
+      }
+    }
+  }
+  for (const auto& name : names) unsetenv(name.c_str());
+}
+
+}  // namespace
 
 std::string WorkerExit::describe() const {
   if (exited_normally) return fmt::format("exit status {}", exit_code);
@@ -36,6 +59,7 @@ WorkerProcess WorkerProcess::start(const std::vector<std::string>& command,
     // run retries the point in the same folder, and an orphan would write there too.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);
+    forget_outer_mpi_job();
     const int fd = open(output_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
