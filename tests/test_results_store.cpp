@@ -608,7 +608,7 @@ TEST(ReadOnlyQuery, RefusesEveryStatementThatWrites) {
   EXPECT_FALSE(fs::exists(demo.dir.file("copy.db")));
 
   // What reading needs still works.
-  EXPECT_EQ(store.query("PRAGMA table_info(runs)").rows.size(), 16u);
+  EXPECT_EQ(store.query("PRAGMA table_info(runs)").rows.size(), 18u);  // v3 added heartbeat_at, origin
   EXPECT_EQ(count(store, "SELECT count(*) FROM pragma_table_info('points')"), 36);
   EXPECT_EQ(count(store, "WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM n "
                          "WHERE i < 10) SELECT sum(i) FROM n;"),
