@@ -117,7 +117,7 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
 
   std::string body = common_style(options);
   body += "set xlabel '{/:Italic φ}'\n"
-          "set ylabel '{/:Italic η}_r' offset 1,0\n"
+          "set ylabel '{/:Italic η}_r' offset 0,0\n"
           "set logscale y\nset format y '10^{%L}'\nset mytics 10\n"
           "set key bottom left Left reverse\n";
   // The curve leaves through the top next to phi_J, so the key goes in a decade of headroom
