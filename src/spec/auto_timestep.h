@@ -30,14 +30,14 @@ struct TimeScales {
 TimeScales time_scales(const TimestepScales& scales);
 
 // Measured safety factors (docs/numerics.md, "Timestep").
-constexpr double kLubricationAccuracyFraction = 0.4;   // auto: dt = 0.4 m_eff/X_A
+constexpr double kLubricationAccuracyFraction = 0.2;   // auto: dt = 0.2 m_eff/X_A
 constexpr double kContactAccuracyFraction = 1.0 / 50;  // auto: dt <= t_c / 50
 constexpr double kDragAccuracyFraction = 0.1;          // auto: dt <= 0.1 m / 6 pi eta a
 constexpr double kLubricationStabilityFraction = 0.8;  // refused above 0.8 m_eff/X_A
 constexpr double kContactStabilityFraction = 1.0 / 25; // refused above t_c / 25
 constexpr double kDragStabilityFraction = 1.0;         // refused above m / 6 pi eta a
 
-// dt = min(0.4 m_eff/X_A, t_c/50, 0.1 m/(6 pi eta a)), rounded down to 3 significant
+// dt = min(0.2 m_eff/X_A, t_c/50, 0.1 m/(6 pi eta a)), rounded down to 3 significant
 // digits so the rendered input holds exactly this value.
 double auto_timestep(const TimestepScales& scales);
 
