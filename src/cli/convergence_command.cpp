@@ -2,8 +2,8 @@
 //                           [--tolerance T] [--jobs N]`
 //
 // For one point of SPEC: a ladder of numerical settings, one factor at a time (timestep,
-// stiffness number, Stokes number, particle number), plus a reference that takes the
-// finest value of every factor. All of it runs through the normal runner into a database
+// stiffness number, Stokes number, particle number); each factor's finest rung is the
+// reference of that factor. All of it runs through the normal runner into a database
 // (campaigns "<name>-conv-<hash>-<axis>"), so a second call reuses the done runs. Reports
 // per setting: eta_r, its error against the reference with the combined statistical error,
 // and the wall time per strain unit; marks the Pareto front of (cost, |error|) and
@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -86,16 +87,16 @@ std::vector<Rung> ladder(const DimensionlessPoint& base) {
   b.max_strain = 0;
   b.dump_every = 0;
   rungs.push_back({"base", "the point as given", b});
-  // Timestep: fractions of m_eff/X_A down to the seed's 1e-4 scaled by it (0.0227).
+  // Timestep: fractions of m_eff/X_A below the automatic 0.2, down to the seed's 1e-4
+  // scaled by it (0.0227).
   const double tau = lubrication_time(b);
-  for (double c : {0.2, 0.05, 0.0227}) {
+  for (double c : {0.1, 0.0227}) {
     Rung r{"timestep", fmt::format("dt = {:g} m/X_A", c), b};
     r.point.timestep = round3(c * tau);
-    r.point.allow_unstable = true;  // 0.2 is within the limit; kept explicit for clarity
     rungs.push_back(r);
   }
-  // Stiffness and Stokes numbers: a factor 3 below (stiffer, less inertia) each; the
-  // finer run keeps the strain, so it costs about 3x more steps.
+  // Stiffness and Stokes numbers: a factor 3 below (stiffer, less inertia) each, same
+  // strain, so about 3x the steps.
   {
     Rung r{"stiffness_number", fmt::format("stiffness {:g}", b.stiffness_number / 3), b};
     r.point.stiffness_number = b.stiffness_number / 3;
@@ -111,13 +112,6 @@ std::vector<Rung> ladder(const DimensionlessPoint& base) {
     r.point.a_over_L = b.a_over_L / std::cbrt(2.0);
     rungs.push_back(r);
   }
-  Rung ref{"reference", "finest of every factor", b};
-  ref.point.stiffness_number = b.stiffness_number / 3;
-  ref.point.stokes_number = b.stokes_number / 3;
-  ref.point.a_over_L = b.a_over_L / std::cbrt(2.0);
-  ref.point.timestep = round3(0.0227 * lubrication_time(ref.point));
-  ref.point.allow_unstable = true;
-  rungs.push_back(ref);
   for (auto& r : rungs) {
     // Explicit timesteps below the limit need no allow_unstable: drop it when not needed.
     if (r.point.timestep && *r.point.timestep <= map_to_lammps(r.point).stability_timestep)
@@ -197,40 +191,66 @@ int convergence_command(const ConvergenceArgs& args) {
     r.strain = number(row[3]);
     r.cost = r.wall / r.strain;
   }
-  const Rung& ref = rungs.back();
+  // Reference of each axis: its finest rung (the last one). The base point is compared
+  // with every axis's reference; its error is the largest of them.
+  std::map<std::string, const Rung*> reference;
+  for (const auto& r : rungs)
+    if (r.axis != "base") reference[r.axis] = &r;
+  auto error_against = [](const Rung& r, const Rung& ref, double& error, double& err) {
+    if (!r.done || !ref.done) return;
+    error = (r.eta_r - ref.eta_r) / ref.eta_r;
+    err = &r == &ref ? r.eta_r_err / ref.eta_r : std::hypot(r.eta_r_err, ref.eta_r_err) / ref.eta_r;
+  };
+  Rung& base_rung = rungs.front();
   for (auto& r : rungs) {
-    if (!r.done || !ref.done) continue;
-    r.error = (r.eta_r - ref.eta_r) / ref.eta_r;
-    r.error_err = (&r == &ref) ? r.eta_r_err / ref.eta_r
-                               : std::hypot(r.eta_r_err, ref.eta_r_err) / ref.eta_r;
+    if (r.axis == "base") continue;
+    error_against(r, *reference[r.axis], r.error, r.error_err);
   }
-  // Pareto front over the non-reference rungs: no other rung is both cheaper and closer.
+  std::vector<std::pair<std::string, std::pair<double, double>>> base_errors;
+  for (const auto& [axis, ref] : reference) {
+    double e = NAN, ee = NAN;
+    error_against(base_rung, *ref, e, ee);
+    base_errors.push_back({axis, {e, ee}});
+    if (std::isfinite(e) && !(std::abs(e) <= std::abs(base_rung.error))) {
+      base_rung.error = e;
+      base_rung.error_err = ee;
+    }
+  }
+  auto is_reference = [&](const Rung& r) {
+    return r.axis != "base" && reference[r.axis] == &r;
+  };
+  // Pareto front over the rungs that are not a reference: none other is both cheaper and
+  // closer to its reference.
   for (auto& r : rungs) {
-    if (&r == &ref || !std::isfinite(r.error)) continue;
-    r.pareto = std::none_of(rungs.begin(), rungs.end() - 1, [&](const Rung& o) {
-      return &o != &r && std::isfinite(o.error) && o.cost <= r.cost &&
+    if (is_reference(r) || !std::isfinite(r.error)) continue;
+    r.pareto = std::none_of(rungs.begin(), rungs.end(), [&](const Rung& o) {
+      return &o != &r && !is_reference(o) && std::isfinite(o.error) && o.cost <= r.cost &&
              std::abs(o.error) <= std::abs(r.error) &&
              (o.cost < r.cost || std::abs(o.error) < std::abs(r.error));
     });
   }
   const Rung* best = nullptr;
   for (const auto& r : rungs) {
-    if (&r == &ref || !std::isfinite(r.error)) continue;
+    if (is_reference(r) || !std::isfinite(r.error)) continue;
     // Within tolerance, or indistinguishable from the reference (2 combined errors).
     const bool ok = std::abs(r.error) <= args.tolerance || std::abs(r.error) <= 2 * r.error_err;
     if (ok && (!best || r.cost < best->cost)) best = &r;
   }
-
-  fmt::print("\nconvergence of point {} (phi = {:g}, mu = {:g}); reference: {}\n",
-             rungs.front().hash, chosen->phi, chosen->mu, ref.label);
+  const Rung& ref = base_rung;  // for the headline below
+  fmt::print("\nconvergence of point {} (phi = {:g}, mu = {:g}); each axis against its "
+             "finest rung (marked ref); the base row shows its largest error\n",
+             ref.hash, chosen->phi, chosen->mu);
   fmt::print("{:<18} {:<26} {:>10} {:>9} {:>9} {:>9} {:>11} {}\n", "axis", "setting",
              "dt", "eta_r", "+-", "error", "+-", "s/strain");
   for (const auto& r : rungs) {
     const double dt = map_to_lammps(r.point).timestep;
     fmt::print("{:<18} {:<26} {:>10.3g} {:>9.4g} {:>9.2g} {:>+9.3f} {:>11.3f} {:.1f}{}{}\n",
                r.axis, r.label, dt, r.eta_r, r.eta_r_err, r.error, r.error_err, r.cost,
-               r.pareto ? "  pareto" : "", &r == best ? "  <- recommended" : "");
+               r.pareto ? "  pareto" : (is_reference(r) ? "  ref" : ""),
+               &r == best ? "  <- recommended" : "");
   }
+  for (const auto& [axis, e] : base_errors)
+    fmt::print("  base against the finest {}: {:+.3f} +- {:.3f}\n", axis, e.first, e.second);
   if (best)
     fmt::print("recommended: {} ({}), |error| {:.3f} <= tolerance {:.3f} or 2 sigma, "
                "{:.1f} s per strain unit\n",
@@ -242,7 +262,7 @@ int convergence_command(const ConvergenceArgs& args) {
     analysis::GnuplotFigure figure(args.plot);
     std::string all, front, rec;
     for (const auto& r : rungs) {
-      if (&r == &ref || !std::isfinite(r.error)) continue;
+      if (is_reference(r) || !std::isfinite(r.error)) continue;
       const double e = std::max(std::abs(r.error), 1e-4);
       all += fmt::format("{} {} {} \"{}\"\n", r.cost, e, r.error_err, r.label);
       if (r.pareto) front += fmt::format("{} {}\n", r.cost, e);

@@ -129,13 +129,14 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
             !run.steady_state.no_plateau) {
           reason = "target_error_met";
           decision = 1;
-        } else if (strain >= max_strain * (1 - 1e-9)) {
+        } else if (strain + 0.5 * strain_per_step >= max_strain * (1 - 1e-9)) {
           reason = "max_strain_reached";
           decision = 1;
         } else {
           // Error ~ 1/sqrt(retained strain): the strain still needed, at least 10 % more,
           // at most what max_strain leaves.
-          double needed = std::isfinite(rel_error)
+          // Without a plateau yet (too short to resolve the correlation time), half again.
+          double needed = std::isfinite(rel_error) && !run.steady_state.no_plateau
                               ? retained * (std::pow(rel_error / point.target_error, 2) - 1)
                               : 0.5 * strain;
           needed = std::clamp(needed * 1.1, 0.1 * point.strain, max_strain - strain);
@@ -181,7 +182,10 @@ int worker_main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int status = 0;
-  if (access("point.json", R_OK) != 0) {
+  if (access("in.resume", R_OK) == 0) {
+    // A killed point continued from its newest restart file (docs/scaling.md).
+    run_lammps_stages({{"in.resume", "run.log"}}, MPI_COMM_WORLD);
+  } else if (access("point.json", R_OK) != 0) {
     // A folder rendered by hand (rheo-campaign render): the two stages as they are.
     run_lammps_stages({{"in.create", "create.log"}, {"in.run", "run.log"}}, MPI_COMM_WORLD);
   } else {
