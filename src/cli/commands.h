@@ -19,6 +19,7 @@ struct RunArgs {
   // Write MAIN.tasks/task-<task>.db instead of --db (docs/scaling.md); on by itself in a
   // Slurm array task with --of > 1.
   bool task_store = false;
+  double restart_every_strain = 2.0;  // restart files of the shear run (0: none)
 };
 int run_command(const RunArgs& args);
 

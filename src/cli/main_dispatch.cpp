@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "no progress lines");
   run_cmd->add_flag("--task-store", run.task_store,
                     "write DB.tasks/task-<task>.db, not --db (array tasks; docs/scaling.md)");
+  run_cmd->add_option("--restart-every", run.restart_every_strain,
+                      "strain between restart files of a shear run (0: none); a killed "
+                      "point continues from its newest one")
+      ->default_val(2.0)->check(CLI::NonNegativeNumber);
 
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "write the LAMMPS inputs of every point");

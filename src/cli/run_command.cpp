@@ -39,6 +39,7 @@ int run_command(const RunArgs& args) {
   options.task = args.task;
   options.task_count = args.task_count;
   options.show_progress = !args.quiet;
+  options.restart_every_strain = args.restart_every_strain;
 
   // Ensemble mode (docs/scaling.md): started as K copies by `mpirun -np K`, rank 0 is the
   // orchestrator with K / P points at once, each a worker under its own `mpirun -np P`;

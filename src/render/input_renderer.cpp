@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -39,7 +41,14 @@ bool is_plain_number(const std::string& text) {
 }
 
 // The only non-numeric values a template may receive: our own dump commands.
+std::string restart_command(std::int64_t every) {
+  if (every <= 0) return "";
+  return fmt::format("restart {} restart.*", every);
+}
+
 bool is_generated_line(const std::string& name, const std::string& text) {
+  static const std::regex restart(R"(restart [1-9][0-9]* restart\.\*)");
+  if (name == "restart_command") return text.empty() || std::regex_match(text, restart);
   static const std::regex create_dump(
       R"(dump id all custom [1-9][0-9]* create\.dump id x y z radius)");
   static const std::regex run_dump(
@@ -107,6 +116,8 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"dump_every", integer(point.dump_every)},
       {"create_dump_command", dump_command(point.dump_every, "create.dump")},
       {"run_dump_command", dump_command(point.dump_every, "run.dump")},
+      {"restart_command",
+       restart_command(restart_every_steps(s, kDefaultRestartEveryStrain))},
   };
 }
 
@@ -158,6 +169,49 @@ void render_point_inputs(const std::string& template_dir, const LammpsSettings& 
       throw std::runtime_error((in_dir / file).string() + ": " + e.what());
     }
   }
+}
+
+std::int64_t restart_every_steps(const LammpsSettings& s, double strain_interval) {
+  if (!(strain_interval > 0) || !(s.timestep > 0) || !(s.shear_rate > 0)) return 0;
+  const std::int64_t thermo = std::max<std::int64_t>(1, s.thermo_every);
+  const double steps = strain_interval / (s.timestep * s.shear_rate);
+  const std::int64_t every =
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(steps / thermo))) * thermo;
+  return every < s.run_steps ? every : 0;
+}
+
+namespace {
+void render_files(const std::string& template_dir, const std::string& out_dir,
+                  const std::map<std::string, std::string>& values,
+                  std::initializer_list<const char*> files) {
+  const std::filesystem::path in_dir(template_dir);
+  const std::filesystem::path target(out_dir);
+  std::filesystem::create_directories(target);
+  for (const char* file : files) {
+    const std::string text = read_file(in_dir / file);
+    try {
+      write_file(target / file, render_template(text, values));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error((in_dir / file).string() + ": " + e.what());
+    }
+  }
+}
+}  // namespace
+
+void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir,
+                         double restart_every_strain) {
+  auto values = template_values(settings, point);
+  values["restart_command"] = restart_command(restart_every_steps(settings, restart_every_strain));
+  render_files(template_dir, out_dir, values, {kCreateInputFile, kRunInputFile});
+}
+
+void render_resume_input(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir,
+                         double restart_every_strain) {
+  auto values = template_values(settings, point);
+  values["restart_command"] = restart_command(restart_every_steps(settings, restart_every_strain));
+  render_files(template_dir, out_dir, values, {kResumeInputFile});
 }
 
 }  // namespace rheo

@@ -15,6 +15,12 @@ inline constexpr const char* kRunInputFile = "in.run";
 inline constexpr const char* kCreateLogFile = "create.log";
 inline constexpr const char* kRunLogFile = "run.log";
 inline constexpr const char* kPackingDataFile = "data.file";
+// Resume of a killed shear run (docs/scaling.md): in.resume reads restart.resume, the
+// newest complete restart.<step> that in.run (or an earlier in.resume) wrote.
+inline constexpr const char* kResumeInputFile = "in.resume";
+inline constexpr const char* kResumeRestartFile = "restart.resume";
+// Strain between two restart files of the shear run unless the runner says otherwise.
+inline constexpr double kDefaultRestartEveryStrain = 2.0;
 
 // Placeholder name -> text. Reals as %.6g (the seed's precision: 14.6381), integers in
 // full. Two generated lines, create_dump_command and run_dump_command, hold the dump
@@ -27,6 +33,21 @@ std::map<std::string, std::string> template_values(const LammpsSettings& setting
 // generated lines) one of the fixed command forms.
 std::string render_template(const std::string& text,
                             const std::map<std::string, std::string>& values);
+
+// Steps between restart files for a strain interval: a multiple of thermo_every (so that
+// a thermo row follows every restart file, which tells a complete file from one cut by a
+// kill); 0 (no restart files) when the interval is not positive or not below the run.
+std::int64_t restart_every_steps(const LammpsSettings& settings, double strain_interval);
+
+// render_point_inputs with restart files every restart_every_strain of the shear run
+// ({{restart_command}}: "restart N restart.*", or empty).
+void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir,
+                         double restart_every_strain);
+// template_dir/in.resume into out_dir: continues the shear run from restart.resume.
+void render_resume_input(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir,
+                         double restart_every_strain);
 
 // Renders template_dir/in.create and template_dir/in.run into out_dir (created if
 // missing). Throws std::runtime_error when a template cannot be read or a file written.

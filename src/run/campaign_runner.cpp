@@ -15,6 +15,7 @@
 #include "build_info.h"
 #include "render/input_renderer.h"
 #include "run/log_parser.h"
+#include "run/restart_resume.h"
 #include "run/run_summary.h"
 #include "run/worker_process.h"
 #include "scale/task_store.h"
@@ -164,7 +165,8 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
     std::string outcome;
     if (complete) {
       try {
-        const auto series = stress_series_from_log(run_log);
+        // A point resumed from a restart file ran in parts (run.part<k>.log, run.log).
+        const auto series = joined_stress_series(w.dir, w.record.settings.timestep);
         // A run that went unstable (allow_unstable) is failed, never stored as a result.
         if (auto unstable = instability_reason(series, w.record.settings))
           throw std::runtime_error(*unstable);
@@ -177,6 +179,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         completion.wall_seconds = wall;
         completion.lammps_version = version_from_line(run_log.version_line);
         store.finish_run(w.run_id, series, result, completion);
+        remove_restart_files(w.dir);  // done: nothing will resume from them
         ++summary.done;
         outcome = result.eta_r ? fmt::format("done, eta_r = {:.4g} +- {:.2g}", *result.eta_r,
                                              result.eta_r_err.value_or(NAN))
@@ -235,11 +238,24 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         ++summary.already_done;
         continue;
       }
-      // A retried point starts from a clean folder: stale logs must not be read as its own.
+      // A retried point continues from its newest complete restart file if it has one
+      // (the old log kept as run.part<k>.log); otherwise it starts from a clean folder:
+      // stale logs must not be read as its own.
       std::error_code ec;
-      fs::remove_all(dir, ec);
-      fs::create_directories(dir);
-      render_point_inputs(options.template_dir, record.settings, record.point, dir.string());
+      const auto restart = fs::exists(dir, ec) ? newest_complete_restart(dir) : std::nullopt;
+      if (restart) {
+        prepare_resume(dir, *restart);
+        render_resume_input(options.template_dir, record.settings, record.point, dir.string(),
+                            options.restart_every_strain);
+        if (options.show_progress)
+          fmt::print("{} phi={:g}: resuming from the restart file of step {}\n", record.hash,
+                     record.point.phi, *restart);
+      } else {
+        fs::remove_all(dir, ec);
+        fs::create_directories(dir);
+        render_point_inputs(options.template_dir, record.settings, record.point, dir.string(),
+                            options.restart_every_strain);
+      }
       std::ofstream(dir / "point.json") << record.json << "\n";
       auto process = WorkerProcess::start(
           worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
@@ -297,7 +313,8 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       }
       std::fflush(stdout);
     }
-    if (!active.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // Short: a finished worker is noticed within 20 ms (polling costs one waitpid each).
+    if (!active.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 
   std::signal(SIGINT, old_int);

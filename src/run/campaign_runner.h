@@ -28,6 +28,9 @@ struct CampaignRunOptions {
   // Non-empty: after every change of db_path (a local file), a snapshot of it is renamed
   // over this path (the task database on the shared file system, docs/scaling.md).
   std::string publish_path;
+  // Restart files of the shear run every this much strain (0: none); a retried point with
+  // a complete restart file continues from it (docs/scaling.md).
+  double restart_every_strain = 2.0;
 };
 
 struct CampaignRunSummary {

@@ -1,0 +1,160 @@
+#include "run/restart_resume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include "run/log_parser.h"
+
+namespace fs = std::filesystem;
+
+namespace rheo {
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Largest Step of any thermo row in the log.
+std::optional<std::int64_t> last_logged_step(const fs::path& log) {
+  std::error_code ec;
+  if (!fs::exists(log, ec)) return std::nullopt;
+  const auto parsed = parse_lammps_log(read_text(log));
+  std::optional<std::int64_t> last;
+  for (const auto& block : parsed.blocks) {
+    const auto step = block.column_index("Step");
+    if (!step) continue;
+    for (const auto& row : block.rows) {
+      const auto s = std::llround(row[*step]);
+      if (!last || s > *last) last = s;
+    }
+  }
+  return last;
+}
+
+std::vector<std::pair<std::int64_t, fs::path>> restart_files(const fs::path& dir) {
+  static const std::regex name(R"(restart\.([0-9]+))");
+  std::vector<std::pair<std::int64_t, fs::path>> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (std::regex_match(file, m, name)) files.emplace_back(std::stoll(m[1]), entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The rows of the stress block of one log with absolute step and time.
+std::vector<StressSample> absolute_samples(const fs::path& log) {
+  const auto parsed = parse_lammps_log(read_text(log));
+  StressSeries series;
+  try {
+    series = stress_series_from_log(parsed);
+  } catch (const std::runtime_error&) {
+    return {};  // a part killed before its first thermo block (while reading the restart)
+  }
+  // stress_series_from_log counts from the first row of the last stress block.
+  std::int64_t step0 = 0;
+  double time0 = 0;
+  for (auto block = parsed.blocks.rbegin(); block != parsed.blocks.rend(); ++block) {
+    const auto step = block->column_index("Step");
+    const auto time = block->column_index("Time");
+    if (!step || !time || block->rows.empty() || !block->column_index("c_str[4]")) continue;
+    // The first block of a chain of continued runs (same columns, first row = last row).
+    auto first = block;
+    while (std::next(first) != parsed.blocks.rend() &&
+           std::next(first)->columns == first->columns && !std::next(first)->rows.empty() &&
+           std::next(first)->rows.back()[*step] == first->rows.front()[*step])
+      ++first;
+    step0 = std::llround(first->rows.front()[*step]);
+    time0 = first->rows.front()[*time];
+    break;
+  }
+  std::vector<StressSample> samples = series.samples;
+  for (auto& s : samples) {
+    s.step += step0;
+    s.time += time0;
+  }
+  return samples;
+}
+
+}  // namespace
+
+std::vector<fs::path> run_log_parts(const fs::path& dir) {
+  std::vector<fs::path> parts;
+  for (int k = 1;; ++k) {
+    const fs::path part = dir / ("run.part" + std::to_string(k) + ".log");
+    std::error_code ec;
+    if (!fs::exists(part, ec)) break;
+    parts.push_back(part);
+  }
+  return parts;
+}
+
+std::optional<std::int64_t> newest_complete_restart(const fs::path& dir) {
+  std::optional<std::int64_t> logged;
+  auto logs = run_log_parts(dir);
+  logs.push_back(dir / "run.log");
+  for (const auto& log : logs) {
+    const auto last = last_logged_step(log);
+    if (last && (!logged || *last > *logged)) logged = last;
+  }
+  if (!logged) return std::nullopt;
+  const auto files = restart_files(dir);
+  for (auto f = files.rbegin(); f != files.rend(); ++f)
+    if (f->first > 0 && f->first <= *logged) return f->first;
+  return std::nullopt;
+}
+
+void prepare_resume(const fs::path& dir, std::int64_t step) {
+  const auto parts = run_log_parts(dir);
+  std::error_code ec;
+  if (fs::exists(dir / "run.log", ec))
+    fs::rename(dir / "run.log", dir / ("run.part" + std::to_string(parts.size() + 1) + ".log"));
+  const fs::path chosen = dir / ("restart." + std::to_string(step));
+  fs::copy_file(chosen, dir / "restart.resume", fs::copy_options::overwrite_existing);
+  for (const auto& [s, path] : restart_files(dir))
+    if (s != step) fs::remove(path, ec);
+}
+
+void remove_restart_files(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& [step, path] : restart_files(dir)) fs::remove(path, ec);
+  fs::remove(dir / "restart.resume", ec);
+}
+
+StressSeries joined_stress_series(const fs::path& dir, double timestep) {
+  const auto parts = run_log_parts(dir);
+  if (parts.empty()) return stress_series_from_log(parse_lammps_log(read_text(dir / "run.log")));
+  std::vector<std::vector<StressSample>> pieces;
+  for (const auto& part : parts) pieces.push_back(absolute_samples(part));
+  pieces.push_back(absolute_samples(dir / "run.log"));
+  std::vector<StressSample> joined;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const bool last = k + 1 == pieces.size();
+    // A part that died before its first thermo row contributes nothing.
+    std::optional<std::int64_t> next_start;
+    for (std::size_t j = k + 1; j < pieces.size() && !next_start; ++j)
+      if (!pieces[j].empty()) next_start = pieces[j].front().step;
+    for (const auto& s : pieces[k])
+      if (last || !next_start || s.step < *next_start) joined.push_back(s);
+  }
+  StressSeries series;
+  if (joined.empty()) return series;
+  const auto step0 = joined.front().step;
+  for (auto s : joined) {
+    s.step -= step0;
+    s.time = static_cast<double>(s.step) * timestep;
+    series.samples.push_back(s);
+  }
+  return series;
+}
+
+}  // namespace rheo

@@ -1,0 +1,47 @@
+# A long point writes restart files (--restart-every 0.1 strain: every 22 700 steps of
+# 226 757); kill -9 of its task after two of them, then the same task again: the point
+# resumes from the newest complete restart file (old log kept as run.part1.log), its
+# stored series has every thermo step once from 0 to the end, and eta_r equals that of an
+# uninterrupted run of the same point within 1e-6 relative (the restart file carries the
+# positions, velocities, box tilt and contact history exactly; only the neighbour-list
+# rebuild schedule may differ, which changes summation order: we measured 0 difference).
+source "$(dirname "$0")/lib.sh"
+
+db="$WORK/main.db"
+cat > "$WORK/spec.json" <<'JSON'
+{"name": "restart", "base": {"a_over_L": 0.068, "stiffness_number": 1e-4,
+ "stokes_number": 0.05, "mu": 0.1, "phi": 0.44, "strain": 1.0, "seed": 4242}}
+JSON
+run=("$BIN" run "$WORK/spec.json" --db "$db" --task-store --task 0 --of 1 --restart-every 0.1)
+"${run[@]}" > "$WORK/first.out" 2>&1 &
+pid=$!
+dir=
+for _ in $(seq 1 900); do
+  dir=$(ls -d "$WORK/main.runs"/*/ 2>/dev/null | head -n1 || true)
+  [ -n "$dir" ] && [ "$(ls "$dir" | grep -c '^restart\.[0-9]' || true)" -ge 2 ] && break
+  sleep 0.1
+done
+[ "$(ls "$dir" | grep -c '^restart\.[0-9]')" -ge 2 ] || fail "no restart files: $(ls "$dir")"
+sleep 0.3
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+sleep 0.5
+"${run[@]}" > "$WORK/second.out" 2>&1 || fail "second run: $(cat "$WORK/second.out")"
+grep -q "resuming from the restart file of step" "$WORK/second.out" ||
+  fail "did not resume: $(cat "$WORK/second.out")"
+[ -f "$dir/run.part1.log" ] || fail "run.part1.log missing"
+"$BIN" merge --db "$db" > /dev/null || fail merge
+[ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")" -eq 1 ] || fail "not done once"
+read -r n distinct first last <<<"$(sqlite3 -separator ' ' "$db" \
+  "SELECT count(*), count(DISTINCT step), min(step), max(step) FROM stress_samples")"
+[ "$n" -eq "$distinct" ] && [ "$first" -eq 0 ] && [ "$last" -eq 226757 ] ||
+  fail "series: $n samples, $distinct steps, $first..$last"
+
+"$BIN" run "$WORK/spec.json" --db "$WORK/ref.db" --restart-every 0 --quiet > /dev/null ||
+  fail "reference run"
+a=$(sqlite3 "$db" "SELECT printf('%.17g', eta_r) FROM results")
+b=$(sqlite3 "$WORK/ref.db" "SELECT printf('%.17g', eta_r) FROM results")
+awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
+  printf "eta_r resumed %s, uninterrupted %s, relative difference %.2g\n", a, b, d; exit !(d <= 1e-6) }' ||
+  fail "resumed eta_r differs"
+echo "PASS: killed point resumed from its restart file"
