@@ -154,6 +154,9 @@ TEST(Render, SeedPointGivesTheSeedScripts) {
                    "c_str[5] c_str[6]"});
   replace_command(run, "thermo 10000", {"thermo 10000", "thermo_modify flush yes"});
   replace_command(run, "log run.log", {"log run.log append"});
+  // Restart files every 2 strain units (2 / (1e-4 * 1e-3) steps), for resuming a killed run.
+  replace_command(run, "fix 2 all deform 1 xy erate 0.001 remap v",
+                  {"fix 2 all deform 1 xy erate 0.001 remap v", "restart 20000000 restart.*"});
   EXPECT_EQ(commands(out.run), run) << out.run;
 }
 
@@ -192,7 +195,7 @@ TEST(Render, NoDumpWhenDumpEveryIsZero) {
   for (const auto& line : commands(out.run)) EXPECT_NE(line.rfind("dump", 0), 0u) << line;
   // Everything else is unchanged: the seed commands minus the two dump lines.
   EXPECT_EQ(commands(out.create).size(), commands(kSeedCreate).size() - 1);
-  EXPECT_EQ(commands(out.run).size(), commands(kSeedRun).size() - 1 + 1);  // + flush
+  EXPECT_EQ(commands(out.run).size(), commands(kSeedRun).size() - 1 + 2);  // + flush, restart
 }
 
 TEST(Render, TemplateValuesAreNumbers) {
