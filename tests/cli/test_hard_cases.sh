@@ -66,6 +66,14 @@ r=$(row "$WORK/dt2xallowed.db")
 grep -q "^failed .*numerically unstable" <<<"$r" || fail "unstable run not marked failed: $r"
 echo "ok: dt = 2 x limit with allow_unstable -> ${r:0:140}"
 
+# Beyond jamming (phi = 0.70): creation cannot reach the overlap bound; the point fails
+# with the measured overlap, nothing is stored as a result.
+case_run jam ', "phi": 0.70, "strain": 0.01' 1
+r=$(row "$WORK/jam.db")
+grep -q "^failed .*packing creation failed: max overlap .* above the bound 0.01 a" <<<"$r" ||
+  fail "phi = 0.70: creation not failed with the overlap: $r"
+echo "ok: phi = 0.70 -> ${r:0:140}"
+
 # Fewer than 20 particles: refused.
 spec "$WORK/few.json" few ', "a_over_L": 0.15'
 expect_input_error base.a_over_L "the box holds only 18 particles" "$BIN" run "$WORK/few.json" --db "$WORK/few.db"
