@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,9 +44,15 @@ std::optional<std::string> instability_reason(const StressSeries& series,
   // All forces but the contact springs dissipate, so a sheared suspension takes up work:
   // its shear stress stays positive. An integrator that pumps energy (a timestep beyond
   // the lubrication limit, docs/numerics.md) makes it change sign; stable runs of the
-  // timestep scan never had a negative sample after the first 10 % of the strain.
+  // timestep scan never had a negative sample after the first 10 % of the strain. Short
+  // runs are still in the start-up transient, where contacts made by the creation stage
+  // unload elastically and the stress may change sign: the check skips the first strain
+  // unit, or the first half of a shorter run.
   const std::size_t n = series.samples.size();
-  const std::size_t skip = n / 10;
+  const double total_strain = n > 0 ? series.samples.back().time * settings.shear_rate : 0;
+  const double skip_strain = std::min(1.0, 0.5 * total_strain);
+  std::size_t skip = 0;
+  while (skip < n && series.samples[skip].time * settings.shear_rate < skip_strain) ++skip;
   std::size_t negative = 0;
   for (std::size_t i = skip; i < n; ++i) negative += series.samples[i].pressure[3] > 0;
   const double fraction = n > skip ? static_cast<double>(negative) / (n - skip) : 0;
