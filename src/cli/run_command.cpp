@@ -1,5 +1,6 @@
 // `rheo-campaign run SPEC [--db PATH] [--jobs N] [--ranks-per-point P] [--task i --of T]`
 #include <fmt/format.h>
+#include <sched.h>
 
 #include <unistd.h>
 
@@ -49,6 +50,12 @@ int run_command(const RunArgs& args) {
     const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
     if (rank && std::atoi(rank) != 0) return 0;
     if (world > 1) {
+      // mpirun binds rank 0 to one core and its workers would inherit that binding, all
+      // sharing the core: give the orchestrator (and so its workers) every core it may use.
+      cpu_set_t all;
+      CPU_ZERO(&all);
+      for (int c = 0; c < CPU_SETSIZE; ++c) CPU_SET(c, &all);
+      sched_setaffinity(0, sizeof(all), &all);
       options.jobs = std::max(1, world / args.ranks_per_point);
       fmt::print("ensemble mode: {} ranks, {} ranks per point: {} points at once\n", world,
                  args.ranks_per_point, options.jobs);
