@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <unordered_set>
 
 #include "build_info.h"
 #include "render/input_renderer.h"
@@ -118,17 +119,16 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
   // This task's share of the campaign: a fixed partition of the spec's point order, so
   // every task of an array computes the same split without talking to the others.
   std::vector<const PointRecord*> share;
-  const auto to_run = store.points_to_run(campaign_id);
-  std::vector<std::string> done_elsewhere;
+  const auto to_run_list = store.points_to_run(campaign_id);
+  const std::unordered_set<std::string> to_run(to_run_list.begin(), to_run_list.end());
+  std::unordered_set<std::string> done_elsewhere;
   for (const auto& other : options.skip_done_in) {
     const auto hashes = done_point_hashes(other);
-    done_elsewhere.insert(done_elsewhere.end(), hashes.begin(), hashes.end());
+    done_elsewhere.insert(hashes.begin(), hashes.end());
   }
   for (std::size_t k = 0; k < records.size(); ++k) {
     if (static_cast<int>(k % options.task_count) != options.task) continue;
-    if (std::find(to_run.begin(), to_run.end(), records[k].hash) == to_run.end() ||
-        std::find(done_elsewhere.begin(), done_elsewhere.end(), records[k].hash) !=
-            done_elsewhere.end()) {
+    if (!to_run.count(records[k].hash) || done_elsewhere.count(records[k].hash)) {
       ++summary.already_done;
       continue;
     }
