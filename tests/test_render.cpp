@@ -146,13 +146,17 @@ TEST(Render, SeedPointGivesTheSeedScripts) {
   EXPECT_EQ(commands(out.create), create) << out.create;
 
   std::vector<std::string> run = commands(kSeedRun);
-  // Documented changes: a step column for the parser, flushed thermo output.
+  // Documented changes: a step column for the parser, contact statistics, flushed and
+  // unnormalised thermo output.
+  replace_command(run, "compute str all pressure NULL pair",
+                  {"compute str all pressure NULL pair",
+                   "compute contacts all pair lubricate/bmpoly"});
   replace_command(run,
                   "thermo_style custom time c_str[1] c_str[2] c_str[3] c_str[4] c_str[5] "
                   "c_str[6]",
                   {"thermo_style custom step time c_str[1] c_str[2] c_str[3] c_str[4] "
-                   "c_str[5] c_str[6]"});
-  replace_command(run, "thermo 10000", {"thermo 10000", "thermo_modify flush yes"});
+                   "c_str[5] c_str[6] c_contacts[1] c_contacts[2]"});
+  replace_command(run, "thermo 10000", {"thermo 10000", "thermo_modify flush yes norm no"});
   replace_command(run, "log run.log", {"log run.log append"});
   // Restart files every 2 strain units (2 / (1e-4 * 1e-3) steps), for resuming a killed run.
   replace_command(run, "fix 2 all deform 1 xy erate 0.001 remap v",
@@ -195,7 +199,8 @@ TEST(Render, NoDumpWhenDumpEveryIsZero) {
   for (const auto& line : commands(out.run)) EXPECT_NE(line.rfind("dump", 0), 0u) << line;
   // Everything else is unchanged: the seed commands minus the two dump lines.
   EXPECT_EQ(commands(out.create).size(), commands(kSeedCreate).size() - 1);
-  EXPECT_EQ(commands(out.run).size(), commands(kSeedRun).size() - 1 + 2);  // + flush, restart
+  // + flush, restart, contacts compute
+  EXPECT_EQ(commands(out.run).size(), commands(kSeedRun).size() - 1 + 3);
 }
 
 TEST(Render, TemplateValuesAreNumbers) {

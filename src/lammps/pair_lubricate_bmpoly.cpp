@@ -35,10 +35,17 @@ PairLubricateBmpoly::PairLubricateBmpoly(LAMMPS *lmp) : Pair(lmp)
   single_enable = 0;
   restartinfo = 0;    // in.run always restates the pair style
   no_virial_fdotr_compute = 1;    // lubrication forces are not central: tally explicitly
+  // `compute ID all pair lubricate/bmpoly` reads, on energy steps, [1] the sum of contact
+  // overlaps and [2] the number of touching pairs (summed over ranks by compute pair):
+  // the mean overlap and contact number of the rate-independent checks (docs/physics.md).
+  nextra = 2;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = 0.0;
 }
 
 PairLubricateBmpoly::~PairLubricateBmpoly()
 {
+  delete[] pvector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -173,6 +180,7 @@ void PairLubricateBmpoly::setup()
 void PairLubricateBmpoly::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (eflag_global) pvector[0] = pvector[1] = 0.0;
   if (pair_terms_on_) compute_pair_terms();
   if (drag_on_) compute_drag();
 }
@@ -198,6 +206,7 @@ void PairLubricateBmpoly::compute_pair_terms()
   const rheo::lubrication::PairPrefactors *prefactors = type_prefactors_.data();
   const rheo::lubrication::Settings settings = lub_;
   const bool tally = vflag_either;
+  const bool count_contacts = eflag_global;
   rheo::lubrication::PairPrefactors own;    // pairs whose radii are not their types'
 
   for (int ii = 0; ii < list->inum; ii++) {
@@ -235,7 +244,14 @@ void PairLubricateBmpoly::compute_pair_terms()
       }
 
       const double r = std::sqrt(rsq);
-      const auto resistance = rheo::lubrication::resistance_at_gap(*p, r - radius_sum, settings);
+      const double gap = r - radius_sum;
+      if (count_contacts && gap < 0) {
+        // A pair split across ranks under newton off is seen by both: half each.
+        const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+        pvector[0] -= weight * gap;
+        pvector[1] += weight;
+      }
+      const auto resistance = rheo::lubrication::resistance_at_gap(*p, gap, settings);
       const double inverse_r = 1.0 / r;
       const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
       const auto loads = rheo::lubrication::pair_loads(

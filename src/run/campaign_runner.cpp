@@ -170,7 +170,8 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         // A run that went unstable (allow_unstable) is failed, never stored as a result.
         if (auto unstable = instability_reason(series, w.record.settings))
           throw std::runtime_error(*unstable);
-        auto result = summarise_run(series, w.record.point, w.record.settings);
+        auto result = summarise_run(series, w.record.point, w.record.settings,
+                                    contact_statistics(run_log, w.record.settings));
         attach_worker_records(result, w.dir.string());
         RunCompletion completion;
         // All chunks of a run continued to a target error (docs/numerics.md).

@@ -77,8 +77,30 @@ void attach_worker_records(PointResult& result, const std::string& point_dir) {
   result.analysis_json = record.dump();
 }
 
+ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSettings& settings) {
+  ContactStatistics stats;
+  for (auto block = run_log.blocks.rbegin(); block != run_log.blocks.rend(); ++block) {
+    const auto overlap = block->column_index("c_contacts[1]");
+    const auto pairs = block->column_index("c_contacts[2]");
+    if (!overlap || !pairs || block->rows.empty()) continue;
+    double overlap_sum = 0, pair_sum = 0;
+    const std::size_t first = block->rows.size() / 2;
+    for (std::size_t i = first; i < block->rows.size(); ++i) {
+      overlap_sum += block->rows[i][*overlap];
+      pair_sum += block->rows[i][*pairs];
+    }
+    const double rows = static_cast<double>(block->rows.size() - first);
+    const double n = static_cast<double>(settings.n_large + settings.n_small);
+    // No contact at all is a mean overlap of 0: nothing is too soft.
+    stats.mean_overlap_over_a = pair_sum > 0 ? overlap_sum / pair_sum / settings.radius_small : 0;
+    stats.contact_number = n > 0 ? 2 * pair_sum / rows / n : 0;
+    return stats;
+  }
+  return stats;
+}
+
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
-                          const LammpsSettings& settings) {
+                          const LammpsSettings& settings, const ContactStatistics& contacts) {
   const auto run = analysis::analyse_run(series, settings.shear_rate, settings.fluid_viscosity);
   const auto& q = run.quantities;
   const auto& ss = run.steady_state;
@@ -88,9 +110,8 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
   result.eta_r_err = finite(q.eta_r.std_error);
   result.n_samples = static_cast<std::int64_t>(ss.n_retained);
   result.steady_from_strain = finite(ss.cut_strain);
-  // Overlap is not recorded by the shear run yet, so soft_contacts cannot be raised here.
   result.quality_flags = analysis::to_string(analysis::quality_flags(
-      ss, std::nullopt, point.stokes_number, settings.realised_a_over_L));
+      ss, contacts.mean_overlap_over_a, point.stokes_number, settings.realised_a_over_L));
 
   nlohmann::json record = {
       {"eta_r", value_json(q.eta_r)},
@@ -112,6 +133,11 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
         {"trend_slope_error", ss.trend_slope_error},
         {"no_plateau", ss.no_plateau},
         {"no_plateau_reason", ss.no_plateau_reason}}}};
+  auto optional_json = [](const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  record["contacts"] = {{"mean_overlap_over_a", optional_json(contacts.mean_overlap_over_a)},
+                        {"contact_number", optional_json(contacts.contact_number)}};
   result.analysis_json = record.dump();
   return result;
 }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "run/log_parser.h"
 #include "run/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
@@ -23,7 +24,18 @@ std::optional<std::string> instability_reason(const StressSeries& series,
 // stop.json: why the shear run stopped), merged into result.analysis_json.
 void attach_worker_records(PointResult& result, const std::string& point_dir);
 
+// Contacts of the sheared packing, from the `compute contacts all pair lubricate/bmpoly`
+// columns of in.run (sum of overlaps, number of touching pairs) over the second half of
+// the shear run: the mean overlap per contact in units of a, and the contact number
+// Z = 2 pairs / N. Empty members when the log has no such columns.
+struct ContactStatistics {
+  std::optional<double> mean_overlap_over_a;
+  std::optional<double> contact_number;
+};
+ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSettings& settings);
+
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
-                          const LammpsSettings& settings);
+                          const LammpsSettings& settings,
+                          const ContactStatistics& contacts = {});
 
 }  // namespace rheo
