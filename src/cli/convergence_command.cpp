@@ -61,24 +61,6 @@ double lubrication_time(const DimensionlessPoint& p) {
 
 double round3(double x) { return std::stod(fmt::format("{:.3g}", x)); }
 
-nlohmann::ordered_json point_base_json(const DimensionlessPoint& p) {
-  nlohmann::ordered_json j;
-  j["a_over_L"] = p.a_over_L;
-  j["stiffness_number"] = p.stiffness_number;
-  j["stokes_number"] = p.stokes_number;
-  j["mu"] = p.mu;
-  j["phi"] = p.phi;
-  j["strain"] = p.strain;
-  j["size_ratio"] = p.size_ratio;
-  j["kt_over_kn"] = p.kt_over_kn;
-  j["h_min"] = p.h_min;
-  j["h_cut"] = p.h_cut;
-  if (p.timestep) j["timestep"] = *p.timestep; else j["timestep"] = "auto";
-  j["seed"] = p.seed;
-  if (p.allow_unstable) j["allow_unstable"] = true;
-  return j;
-}
-
 std::vector<Rung> ladder(const DimensionlessPoint& base) {
   std::vector<Rung> rungs;
   DimensionlessPoint b = base;
@@ -160,7 +142,7 @@ int convergence_command(const ConvergenceArgs& args) {
     j["name"] = fmt::format("{}-{}", stem, k);
     j["description"] = fmt::format("convergence ladder of {}: {}", rungs.front().hash,
                                    rungs[k].label);
-    j["base"] = point_base_json(rungs[k].point);
+    j["base"] = point_to_spec_base(rungs[k].point);
     const fs::path file = spec_dir / (j["name"].get<std::string>() + ".json");
     std::ofstream(file) << j.dump(2) << "\n";
     const CampaignSpec rung_spec = load_campaign_spec(file.string());

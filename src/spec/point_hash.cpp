@@ -64,8 +64,8 @@ std::string point_hash(const DimensionlessPoint& point) {
   return fnv1a_64_hex(canonical_point_json(point));
 }
 
-nlohmann::json point_to_json(const DimensionlessPoint& p) {
-  nlohmann::json j;
+nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
+  nlohmann::ordered_json j;
   j["a_over_L"] = p.a_over_L;
   j["stiffness_number"] = p.stiffness_number;
   j["stokes_number"] = p.stokes_number;
@@ -82,11 +82,16 @@ nlohmann::json point_to_json(const DimensionlessPoint& p) {
     j["timestep"] = "auto";
   }
   j["seed"] = p.seed;
-  j["replica"] = p.replica;
   j["dump_every"] = p.dump_every;
   if (p.allow_unstable) j["allow_unstable"] = true;
   if (p.target_error != 0) j["target_error"] = p.target_error;
   if (p.max_strain != 0) j["max_strain"] = p.max_strain;
+  return j;
+}
+
+nlohmann::json point_to_json(const DimensionlessPoint& p) {
+  nlohmann::json j = point_to_spec_base(p);
+  j["replica"] = p.replica;
   return j;
 }
 

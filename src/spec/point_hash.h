@@ -19,7 +19,11 @@ std::string point_hash(const DimensionlessPoint& point);
 // 16 lowercase hex digits of the 64-bit FNV-1a hash of `text`.
 std::string fnv1a_64_hex(const std::string& text);
 
-// The same fields as a JSON object (for storage and display; not canonical text).
+// The point's spec keys as the "base" of a one-point spec: parsing it gives this point
+// back (replica 0), so its hash is the point's own when replica is 0.
+nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& point);
+
+// The same fields as a JSON object, plus replica (for storage and display; not canonical).
 nlohmann::json point_to_json(const DimensionlessPoint& point);
 
 }  // namespace rheo
