@@ -25,6 +25,7 @@ DimensionlessPoint seed_point() {
   p.phi = 0.5;
   p.strain = 3;
   p.timestep = 1e-4;
+  p.creation_timestep = 1e-4;  // the seed's in.create uses the run's dt
   p.seed = 123456;
   return p;
 }
@@ -138,7 +139,7 @@ TEST(Mapping, OtherValues) {
   EXPECT_DOUBLE_EQ(s.h_cut, 0.1);
   EXPECT_EQ(s.run_steps, 4000000);  // 2 / (0.01 * 5e-5)
   EXPECT_EQ(s.thermo_every, 2000);  // 0.001 / (0.01 * 5e-5)
-  EXPECT_EQ(s.create_steps, 2000000);
+  EXPECT_EQ(s.create_steps, 1000000);  // creation_timestep 1e-4 of seed_point()
   EXPECT_EQ(s.seed_large, 42);
   EXPECT_EQ(s.seed_small, 43);
   // Smaller large spheres: 1 + 1.2^3 = 2.728 per pair, same a/L -> more particles.
@@ -172,6 +173,7 @@ TEST(AutoTimestep, LubricationBoundForTheSeed) {
   // = 8.834e-4 -> 8.83e-4, just below t_c / 50 = pi sqrt(2.0944 / 1e4) / 50 = 9.0930e-4.
   DimensionlessPoint p = seed_point();
   p.timestep.reset();
+  p.creation_timestep.reset();
   const LammpsSettings s = map_to_lammps(p);
   EXPECT_NEAR(s.timestep, 8.83e-4, 1e-15);
   EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.000883");
@@ -199,6 +201,7 @@ TEST(AutoTimestep, LubricationBoundForTheDemo) {
   p.stokes_number = 0.02;
   p.strain = 2;
   p.timestep.reset();
+  p.creation_timestep.reset();
   const LammpsSettings s = map_to_lammps(p);
   EXPECT_NEAR(s.timestep, 1.76e-4, 1e-16);
   EXPECT_EQ(s.run_steps, 1136364);
@@ -228,4 +231,21 @@ TEST(AutoTimestep, ScalesWithTheGapFloor) {
 }
 
 }  // namespace
+TEST(CreationTimestep, DoesNotFollowTheShearTimestep) {
+  // Two points that differ only in their explicit shear timestep create the same packing
+  // (same creation step and step count), so the timestep rungs of `convergence` and the
+  // benchmarks compare paired trajectories.
+  DimensionlessPoint p = seed_point();
+  p.creation_timestep.reset();
+  DimensionlessPoint q = p;
+  q.timestep = 5e-5;
+  const LammpsSettings a = map_to_lammps(p), b = map_to_lammps(q);
+  EXPECT_NEAR(a.create_timestep, 9.0930e-4, 1e-8);  // t_c / 50 of the small pair
+  EXPECT_DOUBLE_EQ(a.create_timestep, b.create_timestep);
+  EXPECT_EQ(a.create_steps, b.create_steps);
+  EXPECT_NE(a.run_steps, b.run_steps);
+  // The limit of an explicit creation step is t_c / 25 of the small pair.
+  EXPECT_NEAR(a.create_stability_timestep, 2 * a.create_timestep, 1e-12);
+}
+
 }  // namespace rheo

@@ -1,10 +1,13 @@
 // `rheo-campaign render SPEC --out DIR`: the inputs of every point, for inspection. One
-// folder per point, named by its hash, with in.create, in.run and point.json.
+// folder per point, named by its hash, with in.create, in.run, point.json and lammps.json
+// (the derived LAMMPS numbers and time scales, for scripts such as bench/timestep_pairs).
 #include <fmt/format.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "render/input_renderer.h"
@@ -13,6 +16,27 @@
 #include "spec/point_hash.h"
 
 namespace rheo::cli {
+namespace {
+
+nlohmann::ordered_json settings_json(const LammpsSettings& s) {
+  nlohmann::ordered_json j;
+  j["n_particles"] = s.n_small + s.n_large;
+  j["box_length"] = s.box_length;
+  j["shear_rate"] = s.shear_rate;
+  j["fluid_viscosity"] = s.fluid_viscosity;
+  j["k_n"] = s.k_n;
+  j["lubrication_time"] = s.lubrication_time;
+  j["contact_time"] = s.contact_time;
+  j["drag_time"] = s.drag_time;
+  j["timestep"] = s.timestep;
+  j["stability_timestep"] = s.stability_timestep;
+  j["create_timestep"] = s.create_timestep;
+  j["run_steps"] = s.run_steps;
+  j["thermo_every"] = s.thermo_every;
+  return j;
+}
+
+}  // namespace
 
 std::string template_dir() {
   if (const char* dir = std::getenv("RHEO_TEMPLATE_DIR")) return dir;
@@ -25,7 +49,9 @@ int render_command(const RenderArgs& args) {
   for (const auto& point : points) {
     const auto dir = std::filesystem::path(args.out_dir) / point_hash(point);
     render_point_inputs(template_dir(), map_to_lammps(point), point, dir.string());
+    const LammpsSettings settings = map_to_lammps(point);
     std::ofstream(dir / "point.json") << point_to_json(point).dump(2) << "\n";
+    std::ofstream(dir / "lammps.json") << settings_json(settings).dump(2) << "\n";
     fmt::print("{}  {}\n", dir.string(), canonical_point_json(point));
   }
   fmt::print("rendered {} point(s) of campaign '{}' into {}\n", points.size(), spec.name,

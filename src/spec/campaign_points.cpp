@@ -120,9 +120,18 @@ void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                                  "then continues up to max_strain",
                                  point.strain));
   }
+  if (point.creation_timestep && !point.allow_unstable &&
+      settings.create_timestep > settings.create_stability_timestep) {
+    throw InputError(field("creation_timestep"), fmt::format("{}", *point.creation_timestep),
+                     fmt::format("above the contact stability limit {:.3g} (t_c / 25 of the "
+                                 "small pair, docs/numerics.md); use \"auto\" or a smaller "
+                                 "value, or \"allow_unstable\": true",
+                                 settings.create_stability_timestep));
+  }
   if (settings.create_steps > kMaxInt32) {
-    throw InputError(field("timestep"),
-                     point.timestep ? fmt::format("{}", *point.timestep) : "\"auto\"",
+    throw InputError(field("creation_timestep"),
+                     point.creation_timestep ? fmt::format("{}", *point.creation_timestep)
+                                             : "\"auto\"",
                      fmt::format("the creation stage needs {} steps, more than LAMMPS's "
                                  "{} per run",
                                  settings.create_steps, kMaxInt32));

@@ -18,6 +18,9 @@ struct DimensionlessPoint {
   double h_min = 0.001;         // lubrication gap regularisation (units of a)
   double h_cut = 0.05;          // lubrication gap cutoff (units of a)
   std::optional<double> timestep;  // LAMMPS time units; empty = "auto"
+  // Timestep of the creation stage; empty = "auto" (t_c / 50 of the small pair), whatever
+  // the shear timestep: points that differ only in `timestep` then shear the same packing.
+  std::optional<double> creation_timestep;
   std::int64_t seed = 123456;   // RNG seed of the packing (seed, seed + 1 for the types)
   int replica = 0;              // replica index; replicas use distinct seeds
   std::int64_t dump_every = 0;  // particle dump interval in steps; 0 = no dump files

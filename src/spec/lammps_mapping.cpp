@@ -59,16 +59,22 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   scales.k_n = s.k_n;
   scales.fluid_viscosity = s.fluid_viscosity;
   scales.h_min = s.h_min;
+  const TimeScales times = time_scales(scales);
+  s.lubrication_time = times.lubrication;
+  s.contact_time = times.contact;
+  s.drag_time = times.drag;
   s.stability_timestep = stability_limit_timestep(scales);
   s.timestep = point.timestep ? *point.timestep : auto_timestep(scales);
 
   // The creation stage has no lubrication; its step only has to resolve the contact of
-  // the lightest (small-small) pair. An explicit timestep is also used for creation (as
-  // in the seed) when it is smaller; "auto" does not inherit the lubrication-bound step.
+  // the lightest (small-small) pair. It does not follow the shear timestep (the seed uses
+  // one dt for both; campaigns/seed.json sets creation_timestep to match), so that points
+  // differing only in their shear timestep start from the same packing.
   const double small_mass = s.density * 4.0 / 3.0 * kPi * std::pow(a, 3);
-  const double small_pair_contact = contact_time(small_mass / 2, s.k_n);
-  s.create_timestep = point.timestep ? std::min(s.timestep, small_pair_contact / 50)
-                                     : small_pair_contact / 50;
+  s.create_stability_timestep = contact_time(small_mass / 2, s.k_n) * kContactStabilityFraction;
+  s.create_timestep = point.creation_timestep
+                          ? *point.creation_timestep
+                          : contact_time(small_mass / 2, s.k_n) * kCreationContactFraction;
   s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
   s.create_thermo_every = std::max<std::int64_t>(
       1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));

@@ -22,6 +22,9 @@ inline constexpr double kCompressAbovePhi = 0.5;
 inline constexpr double kCreatePhi = 0.3;
 inline constexpr double kCompressDuration = 100.0;
 inline constexpr double kSettleDuration = 50.0;
+// "auto" creation timestep: this fraction of the small-small contact time (the usual DEM
+// resolution; the creation has neither lubrication nor a measured stress).
+inline constexpr double kCreationContactFraction = 1.0 / 50;
 // Largest contact overlap (units of the small radius a) a created packing may keep.
 inline constexpr double kMaxCreationOverlap = 0.01;
 

@@ -27,9 +27,14 @@ struct LammpsSettings {
   double h_min = 0;
   double h_cut = 0;
 
+  // Time scales of the shear run (auto_timestep.h): what timestep and the limit derive from.
+  double lubrication_time = 0;  // m_eff / X_A(h_min), smallest over the pair types
+  double contact_time = 0;      // pi sqrt(m_eff / k_n), smallest over the pair types
+  double drag_time = 0;         // m / (6 pi eta_f a), smallest over the sizes
   double timestep = 0;
   double stability_timestep = 0;  // largest timestep accepted without allow_unstable
   double create_timestep = 0;  // timestep of the creation stage (no lubrication)
+  double create_stability_timestep = 0;  // largest creation timestep accepted
   std::int64_t create_steps = 0;
   std::int64_t create_thermo_every = 0;  // thermo interval of the creation stage
   // Creation by compression (phi > kCompressAbovePhi): insertion box and step counts; the

@@ -58,6 +58,8 @@ const std::vector<ParameterKey>& parameter_keys() {
        "lubrication gap cutoff, in units of the small radius"},
       {"timestep", K::real_or_auto, false, 0, true, kInf, false,
        "LAMMPS timestep, or \"auto\""},
+      {"creation_timestep", K::real_or_auto, false, 0, true, kInf, false,
+       "LAMMPS timestep of the packing creation, or \"auto\""},
       {"seed", K::integer, false, 1, false, kMaxInt32, false,
        "LAMMPS random seeds are positive 32-bit integers"},
       {"dump_every", K::integer, false, 0, false, kMaxInt32, false,
@@ -138,6 +140,7 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "h_min") point.h_min = x;
   else if (key == "h_cut") point.h_cut = x;
   else if (key == "timestep") point.timestep = value;
+  else if (key == "creation_timestep") point.creation_timestep = value;
   else if (key == "seed") point.seed = static_cast<std::int64_t>(x);
   else if (key == "dump_every") point.dump_every = static_cast<std::int64_t>(x);
   else if (key == "allow_unstable") point.allow_unstable = x != 0;

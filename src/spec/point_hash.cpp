@@ -46,6 +46,7 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   // of existing points (and their stored results) stay valid.
   auto all = fields;
   if (p.allow_unstable) all["allow_unstable"] = "true";
+  if (p.creation_timestep) all["creation_timestep"] = canonical_real(*p.creation_timestep);
   if (p.target_error != 0) all["target_error"] = canonical_real(p.target_error);
   if (p.max_strain != 0) all["max_strain"] = canonical_real(p.max_strain);
   std::string text = "{";
@@ -81,6 +82,7 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   } else {
     j["timestep"] = "auto";
   }
+  if (p.creation_timestep) j["creation_timestep"] = *p.creation_timestep;
   j["seed"] = p.seed;
   j["dump_every"] = p.dump_every;
   if (p.allow_unstable) j["allow_unstable"] = true;

@@ -26,6 +26,8 @@ expect_input_error base.mu -0.1 "$BIN" run "$(bad mu 's["base"]["mu"] = -0.1')" 
 expect_input_error base.strain 0 "$BIN" run "$(bad strain 's["base"]["strain"] = 0')" --db "$db"
 expect_input_error base.timestep -1e-05 \
   "$BIN" run "$(bad dt 's["base"]["timestep"] = -1e-5')" --db "$db"
+expect_input_error base.creation_timestep 0.01 \
+  "$BIN" run "$(bad create_dt 's["base"]["creation_timestep"] = 0.01')" --db "$db"
 expect_input_error base.size_ratio 0.9 \
   "$BIN" run "$(bad ratio 's["base"]["size_ratio"] = 0.9')" --db "$db"
 expect_input_error h_min 0.05 \
