@@ -53,11 +53,18 @@ target_include_directories(rheo_lammps PUBLIC src)
 target_compile_definitions(rheo_lammps PRIVATE LAMMPS_SMALLBIG)
 target_link_libraries(rheo_lammps PUBLIC LAMMPS::lammps MPI::MPI_CXX)
 
+# Two executables: rheo-campaign (every command; no LAMMPS or MPI, so that the
+# orchestrator, merge and status start in milliseconds) and rheo-campaign-lammps next to
+# it (`worker`, `lmp`: the commands that run LAMMPS; rheo-campaign execs it for them).
 file(GLOB RHEO_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+list(REMOVE_ITEM RHEO_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/worker_command.cpp)
 add_executable(rheo-campaign src/main.cpp ${RHEO_CLI_SOURCES})
-target_link_libraries(rheo-campaign PRIVATE rheo_core rheo_lammps CLI11::CLI11)
+target_link_libraries(rheo-campaign PRIVATE rheo_core CLI11::CLI11)
 target_compile_definitions(rheo-campaign PRIVATE
     RHEO_DEFAULT_TEMPLATE_DIR="${CMAKE_SOURCE_DIR}/templates")
+add_executable(rheo-campaign-lammps src/lammps_main.cpp src/cli/worker_command.cpp)
+target_link_libraries(rheo-campaign-lammps PRIVATE rheo_core rheo_lammps)
+add_dependencies(rheo-campaign rheo-campaign-lammps)
 
 enable_testing()
 include(GoogleTest)

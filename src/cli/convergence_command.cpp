@@ -149,7 +149,7 @@ int convergence_command(const ConvergenceArgs& args) {
     CampaignRunOptions options;
     options.db_path = args.db_path;
     options.template_dir = template_dir();
-    options.worker_executable = self_executable_path();
+    options.worker_executable = lammps_executable_path();
     options.jobs = args.jobs;
     options.show_progress = !args.quiet;
     const auto summary = run_campaign(rung_spec, j.dump(2), options);

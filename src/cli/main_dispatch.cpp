@@ -3,21 +3,30 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 
 #include "build_info.h"
 #include "cli/commands.h"
-#include "lammps/lammps_session.h"
+#include "run/worker_process.h"
 #include "spec/input_error.h"
 
 namespace rheo::cli {
 
 int main(int argc, char** argv) {
-  // `lmp` and `worker` take LAMMPS-style arguments verbatim, so they bypass CLI11.
-  if (argc >= 2 && std::strcmp(argv[1], "lmp") == 0) return lmp_main(argc - 1, argv + 1);
-  if (argc >= 2 && std::strcmp(argv[1], "worker") == 0) return worker_main(argc - 1, argv + 1);
+  // `lmp` and `worker` run LAMMPS: they are rheo-campaign-lammps's (src/lammps_main.cpp),
+  // which takes the same arguments verbatim; exec keeps the pid for mpirun and signals.
+  if (argc >= 2 && (std::strcmp(argv[1], "lmp") == 0 || std::strcmp(argv[1], "worker") == 0)) {
+    const std::string lammps = lammps_executable_path();
+    execv(lammps.c_str(), argv);
+    std::fprintf(stderr, "rheo-campaign: cannot start %s: %s\n", lammps.c_str(),
+                 std::strerror(errno));
+    return 127;
+  }
 
   CLI::App app{"rheo-campaign: a virtual rheometer for dense suspensions, on LAMMPS"};
   app.set_version_flag("--version", fmt::format("rheo-campaign {} ({})", kToolVersion,

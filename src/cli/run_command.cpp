@@ -1,6 +1,7 @@
 // `rheo-campaign run SPEC [--db PATH] [--jobs N] [--ranks-per-point P] [--task i --of T]`
 #include <fmt/format.h>
 #include <sched.h>
+#include <sys/resource.h>
 
 #include <unistd.h>
 
@@ -34,7 +35,7 @@ int run_command(const RunArgs& args) {
   CampaignRunOptions options;
   options.db_path = args.db_path;
   options.template_dir = template_dir();
-  options.worker_executable = self_executable_path();
+  options.worker_executable = lammps_executable_path();
   options.jobs = args.jobs;
   options.ranks_per_point = args.ranks_per_point;
   options.task = args.task;
@@ -89,8 +90,19 @@ int run_command(const RunArgs& args) {
       std::filesystem::remove(local_db + suffix, ec);
   }
 
-  fmt::print("campaign '{}': {} done now, {} failed, {} already done; database {}\n",
-             spec.name, summary.done, summary.failed, summary.already_done, args.db_path);
+  // CPU time of this process (the orchestrator: set-up, rendering, progress, parsing,
+  // analysis, store, publishing) and of its ended workers: the orchestration overhead
+  // (bench/scaling/run) without a profiler.
+  const auto cpu_seconds = [](int who) {
+    rusage usage{};
+    getrusage(who, &usage);
+    const auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  };
+  fmt::print("campaign '{}': {} done now, {} failed, {} already done; database {}; CPU "
+             "orchestrator {:.3f} s, workers {:.2f} s\n",
+             spec.name, summary.done, summary.failed, summary.already_done, args.db_path,
+             cpu_seconds(RUSAGE_SELF), cpu_seconds(RUSAGE_CHILDREN));
   if (summary.interrupted) return 130;
   return summary.failed > 0 ? 1 : 0;
 }

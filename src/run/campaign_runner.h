@@ -13,7 +13,7 @@ namespace rheo {
 struct CampaignRunOptions {
   std::string db_path;
   std::string template_dir;
-  std::string worker_executable;  // this binary; its `worker` subcommand runs a point
+  std::string worker_executable;  // rheo-campaign-lammps; its `worker` subcommand runs a point
   int jobs = 1;                   // points at once
   int ranks_per_point = 1;        // > 1: each worker runs under mpirun -np ranks
   int task = 0;                   // this task takes points k with k % task_count == task

@@ -102,11 +102,11 @@ WorkerExit WorkerProcess::wait() {
 
 void WorkerProcess::kill_now() { ::kill(-pid_, SIGKILL); }
 
-std::vector<std::string> worker_command(const std::string& self_executable,
+std::vector<std::string> worker_command(const std::string& lammps_executable,
                                         const std::string& point_dir, int ranks) {
-  if (ranks <= 1) return {self_executable, "worker", point_dir};
+  if (ranks <= 1) return {lammps_executable, "worker", point_dir};
   return {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np",
-          std::to_string(ranks), self_executable, "worker", point_dir};
+          std::to_string(ranks), lammps_executable, "worker", point_dir};
 }
 
 std::string self_executable_path() {
@@ -115,6 +115,11 @@ std::string self_executable_path() {
   if (n <= 0) throw std::runtime_error("cannot resolve /proc/self/exe");
   buffer[n] = '\0';
   return buffer;
+}
+
+std::string lammps_executable_path() {
+  const std::string self = self_executable_path();
+  return self.substr(0, self.rfind('/') + 1) + "rheo-campaign-lammps";
 }
 
 }  // namespace rheo

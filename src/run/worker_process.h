@@ -34,12 +34,16 @@ class WorkerProcess {
   pid_t pid_;
 };
 
-// The command that runs one point: this executable's `worker` subcommand, under mpirun
-// when the point uses more than one rank.
-std::vector<std::string> worker_command(const std::string& self_executable,
+// The command that runs one point: `rheo-campaign-lammps worker DIR`, under mpirun when
+// the point uses more than one rank.
+std::vector<std::string> worker_command(const std::string& lammps_executable,
                                         const std::string& point_dir, int ranks);
 
 // Absolute path of the running executable (/proc/self/exe).
 std::string self_executable_path();
+
+// rheo-campaign-lammps in the folder of the running executable: the one that links LAMMPS
+// and runs `worker` and `lmp` (src/lammps_main.cpp).
+std::string lammps_executable_path();
 
 }  // namespace rheo

@@ -16,7 +16,7 @@ done
 kill -9 "$pid"
 wait "$pid" 2>/dev/null || true
 sleep 0.5
-pgrep -f "rheo-campaign worker $WORK" >/dev/null && fail "a worker outlived its orchestrator"
+pgrep -f "rheo-campaign-lammps worker $WORK" >/dev/null && fail "a worker outlived its orchestrator"
 
 done_before=$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")
 [ "$done_before" -ge 1 ] || fail "the first point should have finished before the kill"

@@ -18,7 +18,7 @@ sleep 1
 kill -9 "$pid"
 wait "$pid" 2>/dev/null || true
 sleep 0.5
-pgrep -f "rheo-campaign worker $WORK" >/dev/null && fail "a worker outlived its task"
+pgrep -f "rheo-campaign-lammps worker $WORK" >/dev/null && fail "a worker outlived its task"
 "$BIN" status --db "$db" > "$WORK/status.out" || fail "status: $(cat "$WORK/status.out")"
 grep -qE "^kill +4 +2 +0 +1 +1 +0" "$WORK/status.out" || fail "status after kill: $(cat "$WORK/status.out")"
 grep -q "is gone" "$WORK/status.out" || fail "stale reason missing: $(cat "$WORK/status.out")"
