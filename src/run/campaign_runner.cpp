@@ -3,22 +3,22 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <thread>
 #include <unordered_set>
 
 #include "build_info.h"
 #include "render/input_renderer.h"
 #include "run/log_parser.h"
+#include "run/progress_reader.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
 #include "run/worker_process.h"
+#include "run/worker_wakeup.h"
+#include "scale/snapshot_publisher.h"
 #include "scale/task_store.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
@@ -29,9 +29,6 @@ namespace fs = std::filesystem;
 namespace rheo {
 
 namespace {
-
-std::atomic<int> g_stop_signal{0};
-extern "C" void request_stop(int signal) { g_stop_signal = signal; }
 
 using Clock = std::chrono::steady_clock;
 
@@ -45,6 +42,7 @@ struct ActiveWorker {
   // Last progress reading, for the step rate between two readings.
   double last_steps = 0;
   Clock::time_point last_reading;
+  LogProgress progress;  // of dir/run.log
 };
 
 std::string read_file(const fs::path& path) {
@@ -81,19 +79,6 @@ std::string version_from_line(const std::string& line) {
   const auto close = line.rfind(')');
   if (open == std::string::npos || close == std::string::npos || close <= open) return line;
   return line.substr(open + 1, close - open - 1);
-}
-
-// Shear steps a running point has done, from the flushed thermo rows of run.log; empty
-// while the packing is being created.
-std::optional<double> shear_steps_done(const ActiveWorker& w) {
-  std::error_code ec;
-  if (!fs::exists(w.dir / kRunLogFile, ec)) return std::nullopt;
-  const auto parsed = parse_lammps_log(read_file(w.dir / kRunLogFile));
-  if (parsed.blocks.empty() || parsed.blocks.back().rows.empty()) return 0.0;
-  const auto& block = parsed.blocks.back();
-  const auto step = block.column_index("Step");
-  if (!step) return std::nullopt;
-  return block.rows.back()[*step] - block.rows.front()[*step];
 }
 
 }  // namespace
@@ -142,13 +127,17 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
 
   const fs::path work_root =
       options.work_root.empty() ? work_root_for(options.db_path) : options.work_root;
-  auto publish = [&] {
-    if (!options.publish_path.empty()) publish_snapshot(options.db_path, options.publish_path);
+  // The task database is published once per round of changes (docs/scaling.md): a point
+  // that ends and the next that starts make one snapshot, taken before the orchestrator
+  // sleeps again, so nothing stored waits for a later event to be published.
+  std::optional<SnapshotPublisher> publisher;
+  if (!options.publish_path.empty()) publisher.emplace(options.db_path, options.publish_path);
+  bool unpublished = true;  // the campaign and its points, before any point starts
+  auto publish_changes = [&] {
+    if (publisher && unpublished) publisher->publish();
+    unpublished = false;
   };
-  publish();
-  auto old_int = std::signal(SIGINT, request_stop);
-  auto old_term = std::signal(SIGTERM, request_stop);
-  g_stop_signal = 0;
+  WorkerWakeup wakeup;  // SIGCHLD, SIGINT, SIGTERM
 
   std::vector<ActiveWorker> active;
   std::size_t next = 0;
@@ -166,7 +155,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
     if (complete) {
       try {
         // A point resumed from a restart file ran in parts (run.part<k>.log, run.log).
-        const auto series = joined_stress_series(w.dir, w.record.settings.timestep);
+        const auto series = joined_stress_series(w.dir, w.record.settings.timestep, run_log);
         // A run that went unstable (allow_unstable) is failed, never stored as a result.
         if (auto unstable = instability_reason(series, w.record.settings))
           throw std::runtime_error(*unstable);
@@ -201,7 +190,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       ++summary.failed;
       outcome = "FAILED: " + reason;
     }
-    publish();
+    unpublished = true;
     if (options.show_progress)
       fmt::print("[{}/{}] {} phi={:g} ({:.0f} s): {}\n", w.ordinal, share.size(),
                  w.record.hash, w.record.point.phi, wall, outcome);
@@ -209,20 +198,30 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
   };
 
   while ((next < share.size() || !active.empty())) {
-    if (g_stop_signal != 0) {
+    if (wakeup.stop_signal() != 0) {
       for (auto& w : active) {
         w.process.kill_now();
         w.process.wait();
         store.fail_run(w.run_id, fmt::format("interrupted by signal {} after {:.0f} s",
-                                             g_stop_signal.load(),
+                                             wakeup.stop_signal(),
                                              std::chrono::duration<double>(
                                                  Clock::now() - w.started).count()));
         ++summary.failed;
       }
       active.clear();
-      publish();
+      unpublished = true;
       summary.interrupted = true;
       break;
+    }
+
+    // Ended workers first, so that their slots are filled in the same round.
+    for (std::size_t i = 0; i < active.size();) {
+      if (auto exit = active[i].process.poll()) {
+        finish(active[i], *exit);
+        active.erase(active.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
     }
 
     while (next < share.size() && static_cast<int>(active.size()) < options.jobs) {
@@ -261,23 +260,15 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       auto process = WorkerProcess::start(
           worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
           (dir / "worker.out").string());
-      active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now()});
-      publish();
+      active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now(),
+                        LogProgress((dir / kRunLogFile).string())});
+      unpublished = true;
       if (options.show_progress)
         fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started,
                    share.size(), record.hash, record.point.phi,
                    record.settings.n_large + record.settings.n_small,
                    record.settings.run_steps);
       std::fflush(stdout);
-    }
-
-    for (std::size_t i = 0; i < active.size();) {
-      if (auto exit = active[i].process.poll()) {
-        finish(active[i], *exit);
-        active.erase(active.begin() + static_cast<std::ptrdiff_t>(i));
-      } else {
-        ++i;
-      }
     }
 
     bool beat = false;
@@ -287,13 +278,13 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       beat = true;
       // Heartbeats: `status` tells a live run from one whose node died (docs/scaling.md).
       for (auto& w : active) store.heartbeat(w.run_id);
-      publish();
+      unpublished = true;
     }
     if (options.show_progress && beat) {
       for (auto& w : active) {
         const auto now = Clock::now();
         const double elapsed = std::chrono::duration<double>(now - w.started).count();
-        const auto steps = shear_steps_done(w);
+        const auto steps = w.progress.read();
         if (!steps) {
           fmt::print("[{}/{}] {} phi={:g}: creating packing ({:.0f} s)\n", w.ordinal,
                      share.size(), w.record.hash, w.record.point.phi, elapsed);
@@ -303,23 +294,29 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         std::string rate = "rate pending";
         if (w.last_steps > 0) {
           const double since = std::chrono::duration<double>(now - w.last_reading).count();
-          rate = fmt::format("{:.0f} steps/s", (*steps - w.last_steps) / since);
+          rate = fmt::format("{:.0f} steps/s",
+                             (static_cast<double>(*steps) - w.last_steps) / since);
         }
         const auto& s = w.record.settings;
         fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}, {} ({:.0f} s)\n", w.ordinal,
                    share.size(), w.record.hash, w.record.point.phi,
-                   *steps * s.timestep * s.shear_rate, w.record.point.strain, rate, elapsed);
-        w.last_steps = *steps;
+                   static_cast<double>(*steps) * s.timestep * s.shear_rate,
+                   w.record.point.strain, rate, elapsed);
+        w.last_steps = static_cast<double>(*steps);
         w.last_reading = now;
       }
       std::fflush(stdout);
     }
-    // Short: a finished worker is noticed within 20 ms (polling costs one waitpid each).
-    if (!active.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    publish_changes();
+    // Until a worker ends, a stop is asked for, or the next heartbeat is due.
+    if (!active.empty()) {
+      const auto due = last_progress + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(
+                                               options.progress_interval_seconds));
+      wakeup.wait(std::chrono::ceil<std::chrono::milliseconds>(due - Clock::now()));
+    }
   }
-
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
+  publish_changes();  // an interrupted run's failed rows; a task with nothing to run
   return summary;
 }
 

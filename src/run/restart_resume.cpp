@@ -52,8 +52,7 @@ std::vector<std::pair<std::int64_t, fs::path>> restart_files(const fs::path& dir
 }
 
 // The rows of the stress block of one log with absolute step and time.
-std::vector<StressSample> absolute_samples(const fs::path& log) {
-  const auto parsed = parse_lammps_log(read_text(log));
+std::vector<StressSample> absolute_samples(const ParsedLog& parsed) {
   StressSeries series;
   try {
     series = stress_series_from_log(parsed);
@@ -131,11 +130,16 @@ void remove_restart_files(const fs::path& dir) {
 }
 
 StressSeries joined_stress_series(const fs::path& dir, double timestep) {
+  return joined_stress_series(dir, timestep, parse_lammps_log(read_text(dir / "run.log")));
+}
+
+StressSeries joined_stress_series(const fs::path& dir, double timestep,
+                                  const ParsedLog& run_log) {
   const auto parts = run_log_parts(dir);
-  if (parts.empty()) return stress_series_from_log(parse_lammps_log(read_text(dir / "run.log")));
+  if (parts.empty()) return stress_series_from_log(run_log);
   std::vector<std::vector<StressSample>> pieces;
-  for (const auto& part : parts) pieces.push_back(absolute_samples(part));
-  pieces.push_back(absolute_samples(dir / "run.log"));
+  for (const auto& part : parts) pieces.push_back(absolute_samples(parse_lammps_log(read_text(part))));
+  pieces.push_back(absolute_samples(run_log));
   std::vector<StressSample> joined;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const bool last = k + 1 == pieces.size();

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "run/log_parser.h"
 #include "run/stress_series.h"
 
 namespace rheo {
@@ -33,5 +34,8 @@ void remove_restart_files(const std::filesystem::path& dir);
 // time = step * timestep (LAMMPS's Time restarts after read_restart + timestep). Without
 // parts: the series of run.log as it is. Throws like stress_series_from_log.
 StressSeries joined_stress_series(const std::filesystem::path& dir, double timestep);
+// The same with run.log already parsed (the runner has it: one parse per finished point).
+StressSeries joined_stress_series(const std::filesystem::path& dir, double timestep,
+                                  const ParsedLog& run_log);
 
 }  // namespace rheo

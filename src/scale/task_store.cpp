@@ -45,23 +45,4 @@ std::vector<std::string> done_point_hashes(const std::string& path) {
   return hashes;
 }
 
-void publish_snapshot(const std::string& live, const std::string& published) {
-  const std::string partial = published + ".partial";
-  std::error_code ec;
-  fs::remove(partial, ec);
-  {
-    sqlite::Connection db(live, SQLITE_OPEN_READONLY);
-    sqlite3_busy_timeout(db.handle(), 30000);
-    auto vacuum = db.prepare("VACUUM INTO ?");
-    vacuum.bind(1, partial);
-    vacuum.run();
-  }
-  {
-    // Readers of the shared copy must not need a -wal or -shm file next to it.
-    sqlite::Connection copy(partial, SQLITE_OPEN_READWRITE);
-    copy.prepare("PRAGMA journal_mode = DELETE").run();
-  }
-  fs::rename(partial, published);
-}
-
 }  // namespace rheo

@@ -18,8 +18,6 @@ std::vector<std::string> task_store_files(const std::string& main_db);
 // missing. Read-only, throws on a file that is no rheo-campaign database.
 std::vector<std::string> done_point_hashes(const std::string& path);
 
-// A consistent copy of the live database `live` (VACUUM INTO, rollback journal) written
-// to `published`.partial and renamed over `published`.
-void publish_snapshot(const std::string& live, const std::string& published);
+// Publishing the live database as the task database: scale/snapshot_publisher.h.
 
 }  // namespace rheo
