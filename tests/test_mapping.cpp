@@ -169,33 +169,34 @@ TEST(AutoTimestep, SqueezeResistanceMatchesReferenceTable) {
 }
 
 TEST(AutoTimestep, LubricationBoundForTheSeed) {
-  // Seed parameters (eta_f = 0.1): 0.2 m_eff / X_A of the 1-1 pair = 0.2 * 2.0944 / 474.17
-  // = 8.834e-4 -> 8.83e-4, just below t_c / 50 = pi sqrt(2.0944 / 1e4) / 50 = 9.0930e-4.
+  // Seed parameters (eta_f = 0.1): 0.4 m_eff / X_A of the 1-1 pair = 0.4 * 2.0944 / 474.17
+  // = 1.7668e-3 -> 1.76e-3, just below t_c / 25 = pi sqrt(2.0944 / 1e4) / 25 = 1.8186e-3:
+  // 17.6 x the seed's 1e-4.
   DimensionlessPoint p = seed_point();
   p.timestep.reset();
   p.creation_timestep.reset();
   const LammpsSettings s = map_to_lammps(p);
-  EXPECT_NEAR(s.timestep, 8.83e-4, 1e-15);
-  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.000883");
+  EXPECT_NEAR(s.timestep, 1.76e-3, 1e-15);
+  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00176");
   // "auto" creation resolves only the small-small contact: pi sqrt(2.0944 / 1e4) / 50.
   EXPECT_NEAR(s.create_timestep, 9.0930e-4, 1e-8);
   EXPECT_EQ(s.create_steps, 109974);                // 100 / 9.0930e-4
-  EXPECT_EQ(s.run_steps, 3397508);                  // 3 / (1e-3 * 8.83e-4)
-  // Stability limit: min(0.8 * 4.4170e-3, t_c / 25 = 1.8186e-3).
-  EXPECT_NEAR(s.stability_timestep, 1.8186e-3, 1e-7);
+  EXPECT_EQ(s.run_steps, 1704545);                  // 3 / (1e-3 * 1.76e-3)
+  // Stability limit: min(0.8 * 4.4170e-3 = 3.5336e-3, t_c / 12.5 = 3.6372e-3).
+  EXPECT_NEAR(s.stability_timestep, 3.5336e-3, 1e-7);
 }
 
 TEST(AutoTimestep, ContactBoundWhenFluidIsThin) {
-  // Stokes number 10: eta_f = 1e-4, lubrication bound 0.88, drag bound 0.1 * 4.18879 /
-  // (6 pi 1e-4) = 222; contact time of the 1-1 pair / 50 = 9.0930e-4 -> 9.09e-4.
+  // Stokes number 10: eta_f = 1e-4, lubrication bound 1.77, drag bound 0.1 * 4.18879 /
+  // (6 pi 1e-4) = 222; contact time of the 1-1 pair / 25 = 1.8186e-3 -> 1.81e-3.
   DimensionlessPoint p = seed_point();
   p.stokes_number = 10;
   p.timestep.reset();
-  EXPECT_NEAR(map_to_lammps(p).timestep, 9.09e-4, 1e-15);
+  EXPECT_NEAR(map_to_lammps(p).timestep, 1.81e-3, 1e-15);
 }
 
 TEST(AutoTimestep, LubricationBoundForTheDemo) {
-  // eta_f = 0.5: 0.2 * 2.0944 / 2370.84 = 1.7668e-4 -> 1.76e-4.
+  // eta_f = 0.5: 0.4 * 2.0944 / 2370.84 = 3.5336e-4 -> 3.53e-4.
   DimensionlessPoint p = seed_point();
   p.stiffness_number = 1e-4;
   p.stokes_number = 0.02;
@@ -203,20 +204,20 @@ TEST(AutoTimestep, LubricationBoundForTheDemo) {
   p.timestep.reset();
   p.creation_timestep.reset();
   const LammpsSettings s = map_to_lammps(p);
-  EXPECT_NEAR(s.timestep, 1.76e-4, 1e-16);
-  EXPECT_EQ(s.run_steps, 1136364);
+  EXPECT_NEAR(s.timestep, 3.53e-4, 1e-16);
+  EXPECT_EQ(s.run_steps, 566572);  // 2 / (0.01 * 3.53e-4)
   EXPECT_EQ(s.create_steps, 109974);  // contact-bound creation, independent of eta_f
   EXPECT_NEAR(s.stability_timestep, 0.8 * 2.0944 / 2370.84, 1e-7);
 }
 
 TEST(AutoTimestep, DragBoundWhenTheFluidIsViscous) {
-  // Stokes number 1e-4 with stiffness 1e-5: eta_f = 10; lubrication 0.2 * 2.0944 / 47417
-  // = 8.834e-6, drag 0.1 * 4.18879 / (6 pi 10) = 2.22e-3: lubrication still binds.
+  // Stokes number 1e-4 with stiffness 1e-5: eta_f = 10; lubrication 0.4 * 2.0944 / 47417
+  // = 1.7668e-5, drag 0.1 * 4.18879 / (6 pi 10) = 2.22e-3: lubrication still binds.
   TimestepScales scales;
   scales.fluid_viscosity = 10;
   const TimeScales t = time_scales(scales);
   EXPECT_NEAR(t.drag, 4.18879 / (6 * kPi * 10), 1e-6);
-  EXPECT_NEAR(auto_timestep(scales), 8.83e-6, 1e-18);
+  EXPECT_NEAR(auto_timestep(scales), 1.76e-5, 1e-18);
 }
 
 TEST(AutoTimestep, ScalesWithTheGapFloor) {
@@ -244,8 +245,8 @@ TEST(CreationTimestep, DoesNotFollowTheShearTimestep) {
   EXPECT_DOUBLE_EQ(a.create_timestep, b.create_timestep);
   EXPECT_EQ(a.create_steps, b.create_steps);
   EXPECT_NE(a.run_steps, b.run_steps);
-  // The limit of an explicit creation step is t_c / 25 of the small pair.
-  EXPECT_NEAR(a.create_stability_timestep, 2 * a.create_timestep, 1e-12);
+  // The limit of an explicit creation step is the contact limit t_c / 12.5 of the small pair.
+  EXPECT_NEAR(a.create_stability_timestep, 4 * a.create_timestep, 1e-12);
 }
 
 }  // namespace rheo

@@ -29,15 +29,18 @@ struct TimeScales {
 };
 TimeScales time_scales(const TimestepScales& scales);
 
-// Measured safety factors (docs/numerics.md, "Timestep").
-constexpr double kLubricationAccuracyFraction = 0.2;   // auto: dt = 0.2 m_eff/X_A
-constexpr double kContactAccuracyFraction = 1.0 / 50;  // auto: dt <= t_c / 50
-constexpr double kDragAccuracyFraction = 0.1;          // auto: dt <= 0.1 m / 6 pi eta a
-constexpr double kLubricationStabilityFraction = 0.8;  // refused above 0.8 m_eff/X_A
-constexpr double kContactStabilityFraction = 1.0 / 25; // refused above t_c / 25
-constexpr double kDragStabilityFraction = 1.0;         // refused above m / 6 pi eta a
+// Measured safety factors (docs/numerics.md, "Timestep": paired trajectories from one
+// state, bench/timestep_pairs). Bias of eta_r <= 0.5 % up to 0.4 m_eff/X_A and t_c/26 at
+// phi 0.5-0.62; 0.8 m_eff/X_A drifts near jamming (phi 0.62); 1.2 is unstable everywhere;
+// t_c/13 was still accurate where contacts bind (Stokes number 1).
+constexpr double kLubricationAccuracyFraction = 0.4;    // auto: dt = 0.4 m_eff/X_A
+constexpr double kContactAccuracyFraction = 1.0 / 25;   // auto: dt <= t_c / 25
+constexpr double kDragAccuracyFraction = 0.1;           // auto: dt <= 0.1 m / 6 pi eta a
+constexpr double kLubricationStabilityFraction = 0.8;   // refused above 0.8 m_eff/X_A
+constexpr double kContactStabilityFraction = 1.0 / 12.5; // refused above t_c / 12.5
+constexpr double kDragStabilityFraction = 1.0;          // refused above m / 6 pi eta a
 
-// dt = min(0.2 m_eff/X_A, t_c/50, 0.1 m/(6 pi eta a)), rounded down to 3 significant
+// dt = min(0.4 m_eff/X_A, t_c/25, 0.1 m/(6 pi eta a)), rounded down to 3 significant
 // digits so the rendered input holds exactly this value.
 double auto_timestep(const TimestepScales& scales);
 

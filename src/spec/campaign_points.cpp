@@ -123,7 +123,7 @@ void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
   if (point.creation_timestep && !point.allow_unstable &&
       settings.create_timestep > settings.create_stability_timestep) {
     throw InputError(field("creation_timestep"), fmt::format("{}", *point.creation_timestep),
-                     fmt::format("above the contact stability limit {:.3g} (t_c / 25 of the "
+                     fmt::format("above the contact stability limit {:.3g} (t_c / 12.5 of the "
                                  "small pair, docs/numerics.md); use \"auto\" or a smaller "
                                  "value, or \"allow_unstable\": true",
                                  settings.create_stability_timestep));
