@@ -7,7 +7,10 @@
 // nothing else. Exact symmetry properties are checked to 1e-13 relative.
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "lammps/lubrication_resistance.h"
@@ -266,6 +269,51 @@ TEST(LubricationResistance, StokesDragAndStresslet) {
   // volume: sigma_xy = 5 phi eta E_xy = 2.5 phi eta gammadot (Einstein).
   EXPECT_NEAR(stresslet_coefficient(1.4, 0.1) / (4.0 / 3.0 * kPi * std::pow(1.4, 3)), 0.5,
               1e-15);
+}
+
+// log_positive replaces std::log in ln(1/xi) = ln((a_i + a_j) / (2h)), whose argument
+// lies in [(a_i + a_j)/(2 h_cut), (a_i + a_j)/(2 h_min)] (h is clamped to [h_min, h_cut]).
+// Bound: the atanh series is cut after s^17 with |s| <= 3 - 2 sqrt(2), a truncation below
+// z^9 / (19 (1 - z)) = 9.0e-16 relative to ln m (z = s^2; checked below); with the
+// rounding of its ~15 operations and std::log's own error (< 1 ulp) the two differ by
+// less than 2e-15 relative (measured: 1.2e-15 next to m = sqrt 2, 2.6e-16 for the
+// arguments of the seed's radii and gaps). A change of that size in ln(1/xi) is far below
+// the model's own accuracy; results move at round-off level only.
+TEST(LubricationResistance, LogPositiveMatchesStdLog) {
+  const double z = std::pow(3 - 2 * std::sqrt(2.0), 2);
+  EXPECT_LT(std::pow(z, 9) / (19 * (1 - z)), 1e-15);
+  constexpr double kRel = 2e-15;
+  auto check = [&](double x) {
+    const double want = std::log(x);
+    EXPECT_NEAR(log_positive(x), want, kRel * std::abs(want)) << "x = " << x;
+  };
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(0, 1);
+  // The arguments of ln(1/xi): radii 0.5 to 4 (a_i + a_j from 1 to 8), gaps h_min to
+  // h_cut of the tests and the seed, and a wider gap range, log-uniform.
+  for (int n = 0; n < 300000; n++) check(std::exp(std::log(1 / (2 * kHCut)) + u(rng) * std::log(800.0)));
+  for (int n = 0; n < 100000; n++) check(1 / 0.2 + u(rng) * (8 / 1e-4 - 1 / 0.2));
+  // Any positive normal number, and the neighbourhood of 1 (ln x -> 0, relative bound).
+  for (int n = 0; n < 100000; n++) check(std::exp((u(rng) - 0.5) * 1400));
+  for (int n = 0; n < 100000; n++) check(0.5 + 1.5 * u(rng));
+  for (int n = 0; n < 100000; n++) check(1 + (u(rng) - 0.5) * 1e-6);
+  // Where the reduction switches (m = sqrt(1/2), sqrt 2) and binade edges, ulp by ulp.
+  for (double edge : {std::sqrt(0.5), std::sqrt(2.0), 1.0, 2.0, 0.5, 1024.0, 1400.0}) {
+    double x = edge;
+    for (int n = 0; n < 2000; n++) x = std::nextafter(x, 0.0);
+    for (int n = 0; n < 4000; n++, x = std::nextafter(x, 2 * edge)) check(x);
+  }
+  for (int k = -1022; k <= 1023; k++) check(std::ldexp(1.0, k));
+  EXPECT_EQ(log_positive(1.0), 0.0);
+  check(DBL_MIN);
+  check(DBL_MAX);
+  // Outside the positive normal range it is std::log.
+  EXPECT_EQ(log_positive(DBL_MIN / 8), std::log(DBL_MIN / 8));
+  EXPECT_EQ(log_positive(0.0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(log_positive(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(log_positive(-1.0)));
+  EXPECT_TRUE(std::isnan(log_positive(std::nan(""))));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 // ../shared/reference/physics.md §2 for the formulas and their normalisation.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 // The per-pair functions run for every close pair at every step: force inlining into the
 // pair style's loop (GCC/Clang at -O2 do not always inline them on their own).
@@ -32,6 +34,40 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+// Natural logarithm of a positive normal number, for the ln(1/xi) of every close pair:
+// inline, because a libm call in the pair loop clobbers every vector register around it,
+// and about 35 instructions. x = 2^k m with m in [sqrt(1/2), sqrt(2)) read from the bits
+// of x; ln m = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), s = (m - 1)/(m + 1), summed to
+// s^17: |s| <= 3 - 2 sqrt(2), so the truncation is < 1e-15 relative to ln m, and k ln 2
+// and ln m never cancel by more than a factor 3. Zero, negative, subnormal, infinite and
+// NaN arguments go to std::log. Tested against std::log (test_lubrication_resistance).
+RHEO_LUBRICATION_INLINE double log_positive(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  // Positive, normal and finite: biased exponent in [1, 2046] and sign bit 0.
+  if (bits - 0x0010000000000000ULL >= 0x7fe0000000000000ULL) return std::log(x);
+  // Subtracting the bits of sqrt(1/2) leaves k in the exponent field (arithmetic shift);
+  // removing k from x's exponent leaves m.
+  const std::uint64_t t = bits - 0x3fe6a09e667f3bcdULL;
+  const std::int64_t k = static_cast<std::int64_t>(t) >> 52;
+  const std::uint64_t m_bits = bits - (t & 0xfff0000000000000ULL);
+  double m;
+  std::memcpy(&m, &m_bits, sizeof m);
+  const double s = (m - 1) / (m + 1);    // m - 1 is exact
+  const double z = s * s;
+  double p = 1.0 / 17;
+  p = p * z + 1.0 / 15;
+  p = p * z + 1.0 / 13;
+  p = p * z + 1.0 / 11;
+  p = p * z + 1.0 / 9;
+  p = p * z + 1.0 / 7;
+  p = p * z + 1.0 / 5;
+  p = p * z + 1.0 / 3;
+  p = p * z + 1.0;
+  constexpr double ln2 = 0.693147180559945309417;
+  return static_cast<double>(k) * ln2 + (s + s) * p;
+}
 
 // The style's settings: fluid viscosity, gap regularisation and cutoff (surface gaps in
 // distance units), and which terms are on.
@@ -113,7 +149,7 @@ RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p
   const double inverse_h = 1 / h;
   r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
-  const double log_xi = std::log(p.half_radius_sum * inverse_h);  // ln(1/xi)
+  const double log_xi = log_positive(p.half_radius_sum * inverse_h);  // ln(1/xi)
   r.x_a += p.xa_log * log_xi;
   r.y_a = p.ya_log * log_xi;
   r.y_b_i = p.yb_i_log * log_xi;

@@ -17,16 +17,17 @@ using namespace LAMMPS_NS;
 using rheo::lubrication::Vec3;
 
 namespace {
+// One row of a LAMMPS per-atom (n x 3) array.
+struct Triple {
+  double x, y, z;
+};
+static_assert(sizeof(Triple) == 3 * sizeof(double), "Triple must alias a double[3] row");
+
 Vec3 vec3(const double *a) { return {a[0], a[1], a[2]}; }
 void add_to(double *a, Vec3 b) {
   a[0] += b.x;
   a[1] += b.y;
   a[2] += b.z;
-}
-void subtract_from(double *a, Vec3 b) {
-  a[0] -= b.x;
-  a[1] -= b.y;
-  a[2] -= b.z;
 }
 }  // namespace
 
@@ -191,88 +192,108 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
 
 void PairLubricateBmpoly::compute_pair_terms()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double **f = atom->f;
-  double **torque = atom->torque;
+  const int inum = list->inum;
+  if (inum == 0) return;
+  // LAMMPS allocates per-atom 3-vectors as one contiguous block (memory->create), so
+  // x[0] can be read as an array of triples: one load less per neighbour than x[j][k].
+  const auto *x = reinterpret_cast<const Triple *>(atom->x[0]);
+  const auto *v = reinterpret_cast<const Triple *>(atom->v[0]);
+  const auto *omega = reinterpret_cast<const Triple *>(atom->omega[0]);
+  auto *f = reinterpret_cast<Triple *>(atom->f[0]);
+  auto *torque = reinterpret_cast<Triple *>(atom->torque[0]);
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int stride = atom->ntypes + 1;
+
+  // Pass 1, the only work for most listed pairs: keep those within the type pair's
+  // reach, (max r_i + max r_j + h_cut)^2 (exact for tabulated pairs, an upper bound for
+  // the others). Branch-free append: about one listed pair in four is kept, unpredictably.
+  int nclose = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    if (static_cast<int>(close_.size()) < nclose + jnum) close_.resize(2 * (nclose + jnum));
+    ClosePair *close = close_.data() + nclose;
+    const Triple xi = x[i];
+    const double *reach_sq = type_reach_sq_.data() + type[i] * stride;
+    int kept = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j].x - xi.x, dy = x[j].y - xi.y, dz = x[j].z - xi.z;
+      close[kept] = {i, j};
+      kept += dx * dx + dy * dy + dz * dz < reach_sq[type[j]];
+    }
+    nclose += kept;
+  }
+
+  // Pass 2: the loads of the kept pairs, each on its own: i's quantities are read from
+  // memory and its loads added there, which leaves the registers to the pair's algebra.
   const double *type_radius = type_radius_.data();
-  const double *reach_sq = type_reach_sq_.data();
   const rheo::lubrication::PairPrefactors *prefactors = type_prefactors_.data();
   const rheo::lubrication::Settings settings = lub_;
   const bool tally = vflag_either;
   const bool count_contacts = eflag_global;
   rheo::lubrication::PairPrefactors own;    // pairs whose radii are not their types'
+  const ClosePair *close = close_.data();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
-    const double radius_i = radius[i];
-    const int itype = type[i];
-    const int row = itype * stride;
-    const bool i_tabulated = radius_i == type_radius[itype];
-
-    const Vec3 v_i = vec3(v[i]), omega_i = vec3(omega[i]);
-    Vec3 force_i, torque_i;    // loads on i, written once after its neighbours
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j][0] - xi0, dy = x[j][1] - xi1, dz = x[j][2] - xi2;    // i to j
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int k = row + type[j];
-      // (max r_i + max r_j + h_cut)^2 of the type pair: exact for tabulated pairs, an
-      // upper bound for the others. Most listed pairs stop here, before any sqrt.
-      if (rsq >= reach_sq[k]) continue;
-
-      const rheo::lubrication::PairPrefactors *p = &prefactors[k];
-      double radius_sum;
-      if (i_tabulated && radius[j] == type_radius[type[j]]) {
-        radius_sum = 2 * p->half_radius_sum;
-      } else {
-        radius_sum = radius_i + radius[j];
-        const double reach = radius_sum + settings.h_cut;
-        if (rsq >= reach * reach) continue;
-        own = rheo::lubrication::pair_prefactors(radius_i, radius[j], settings);
-        p = &own;
-      }
-
-      const double r = std::sqrt(rsq);
-      const double gap = r - radius_sum;
-      if (count_contacts && gap < 0) {
-        // A pair split across ranks under newton off is seen by both: half each.
-        const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-        pvector[0] -= weight * gap;
-        pvector[1] += weight;
-      }
-      const auto resistance = rheo::lubrication::resistance_at_gap(*p, gap, settings);
-      const double inverse_r = 1.0 / r;
-      const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
-      const auto loads = rheo::lubrication::pair_loads(
-          resistance, n, {vec3(v[j]) - v_i, omega_i, vec3(omega[j])});
-
-      force_i = force_i + loads.force_i;
-      torque_i = torque_i + loads.torque_i;
-      if (newton_pair || j < nlocal) {
-        subtract_from(f[j], loads.force_i);
-        add_to(torque[j], loads.torque_j);
-      }
-      if (tally) {
-        // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
-        const Vec3 fi = loads.force_i;
-        v_tally_tensor(i, j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y, -dz * fi.z,
-                       -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
-                       -0.5 * (dy * fi.z + dz * fi.y));
-      }
+  for (int c = 0; c < nclose; c++) {
+    const int i = close[c].i, j = close[c].j;
+    const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const int itype = type[i], jtype = type[j];
+    const rheo::lubrication::PairPrefactors *p = &prefactors[itype * stride + jtype];
+    double radius_sum;
+    if (radius[i] == type_radius[itype] && radius[j] == type_radius[jtype]) {
+      radius_sum = 2 * p->half_radius_sum;
+    } else {
+      radius_sum = radius[i] + radius[j];
+      const double reach = radius_sum + settings.h_cut;
+      if (rsq >= reach * reach) continue;
+      own = rheo::lubrication::pair_prefactors(radius[i], radius[j], settings);
+      p = &own;
     }
-    add_to(f[i], force_i);
-    add_to(torque[i], torque_i);
+
+    const double r = std::sqrt(rsq);
+    const double gap = r - radius_sum;
+    if (!(gap < settings.h_cut)) continue;    // zero resistance
+    if (count_contacts && gap < 0) {
+      // A pair split across ranks under newton off is seen by both: half each.
+      const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      pvector[0] -= weight * gap;
+      pvector[1] += weight;
+    }
+    const auto resistance = rheo::lubrication::resistance_at_gap(*p, gap, settings);
+    const double inverse_r = 1.0 / r;
+    const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
+    const Vec3 du{v[j].x - v[i].x, v[j].y - v[i].y, v[j].z - v[i].z};
+    const auto loads = rheo::lubrication::pair_loads(
+        resistance, n,
+        {du, {omega[i].x, omega[i].y, omega[i].z}, {omega[j].x, omega[j].y, omega[j].z}});
+
+    f[i].x += loads.force_i.x;
+    f[i].y += loads.force_i.y;
+    f[i].z += loads.force_i.z;
+    torque[i].x += loads.torque_i.x;
+    torque[i].y += loads.torque_i.y;
+    torque[i].z += loads.torque_i.z;
+    if (newton_pair || j < nlocal) {
+      f[j].x -= loads.force_i.x;
+      f[j].y -= loads.force_i.y;
+      f[j].z -= loads.force_i.z;
+      torque[j].x += loads.torque_j.x;
+      torque[j].y += loads.torque_j.y;
+      torque[j].z += loads.torque_j.z;
+    }
+    if (tally) {
+      // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
+      const Vec3 fi = loads.force_i;
+      v_tally_tensor(i, j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y, -dz * fi.z,
+                     -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
+                     -0.5 * (dy * fi.z + dz * fi.y));
+    }
   }
 }
 

@@ -49,6 +49,10 @@ class PairLubricateBmpoly : public Pair {
   std::vector<double> type_radius_;
   std::vector<rheo::lubrication::PairPrefactors> type_prefactors_;
   std::vector<double> type_reach_sq_;
+  struct ClosePair {
+    int i, j;
+  };
+  std::vector<ClosePair> close_;    // listed pairs within reach, this step (scratch)
 
   void allocate();
   void compute_pair_terms();
