@@ -22,6 +22,9 @@ struct Triple {
   double x, y, z;
 };
 static_assert(sizeof(Triple) == 3 * sizeof(double), "Triple must alias a double[3] row");
+// LAMMPS allocates per-atom 3-vectors as one contiguous block (memory->create), so row 0
+// can be read as an array of triples: one load less per access than a[j][k].
+template <class T> T *rows(double **a) { return a ? reinterpret_cast<T *>(a[0]) : nullptr; }
 
 Vec3 vec3(const double *a) { return {a[0], a[1], a[2]}; }
 void add_to(double *a, Vec3 b) {
@@ -145,13 +148,21 @@ void PairLubricateBmpoly::init_style()
     double radius = 0;
     if (atom->radius_consistency(t, radius) && radius > 0) type_radius_[t] = radius;
   }
+  // Candidate pairs are gathered within reach + inner_skin_: a tenth of the neighbour
+  // skin, so they are gathered again about ten times as often as LAMMPS would rebuild
+  // its lists on the same motion (rarely: see candidates_still_valid), from far fewer
+  // pairs than the list holds.
+  inner_skin_ = 0.1 * neighbor->skin;
+  candidates_valid_ = false;
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
   type_reach_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
+  type_candidate_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
   for (int ti = 1; ti <= ntypes; ti++)
     for (int tj = 1; tj <= ntypes; tj++) {
       const int k = ti * (ntypes + 1) + tj;
       const double reach = max_radius_[ti] + max_radius_[tj] + lub_.h_cut;
       type_reach_sq_[k] = reach * reach;
+      type_candidate_sq_[k] = (reach + inner_skin_) * (reach + inner_skin_);
       if (type_radius_[ti] > 0 && type_radius_[tj] > 0)
         type_prefactors_[k] =
             rheo::lubrication::pair_prefactors(type_radius_[ti], type_radius_[tj], lub_);
@@ -168,6 +179,8 @@ double PairLubricateBmpoly::init_one(int i, int j)
 
 void PairLubricateBmpoly::setup()
 {
+  candidates_valid_ = false;    // atoms may have been sorted or exchanged since
+
   // Both the drag (u_inf at the atom's own image) and the pair terms (u_j - u_i with j a
   // ghost image across a sheared boundary) need velocities consistent across periodic
   // images: with a deforming box that holds only when fix deform remaps velocities.
@@ -187,66 +200,137 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
+   gather the candidate pairs from the neighbour list (see the header)
+------------------------------------------------------------------------- */
+
+void PairLubricateBmpoly::gather_candidates()
+{
+  const auto *x = rows<const Triple>(atom->x);
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int stride = atom->ntypes + 1;
+  const bool dedupe_images = force->newton_pair == 0;
+
+  if (dedupe_images) {
+    owned_index_.clear();
+    owned_index_.reserve(nlocal);
+    for (int i = 0; i < nlocal; i++) owned_index_[tag[i]] = i;
+  }
+
+  candidates_.clear();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const Triple xi = x[i];
+    const int row = type[i] * stride;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j].x - xi.x, dy = x[j].y - xi.y, dz = x[j].z - xi.z;
+      const int k = row + type[j];
+      if (dx * dx + dy * dy + dz * dz >= type_candidate_sq_[k]) continue;
+      int jw = j;
+      if (dedupe_images && j >= nlocal) {
+        jw = -1;    // owned by another rank: it evaluates the pair too
+        const auto owner = owned_index_.find(tag[j]);
+        if (owner != owned_index_.end() && tag[j] != tag[i]) {
+          if (tag[i] > tag[j]) continue;    // kept from the owner's side instead
+          jw = owner->second;
+        }
+      }
+      candidates_.push_back({i, j, jw, k});
+    }
+  }
+
+  const double *x_flat = rows<const double>(atom->x);
+  x_at_gathering_.assign(x_flat, x_flat + 3 * nlocal);
+  std::memcpy(box_at_gathering_, domain->h, sizeof box_at_gathering_);
+  // Images are at most ceil(cutghost / box length) boxes away (cutghost is in box
+  // fractions for triclinic boxes).
+  for (int d = 0; d < 3; d++) {
+    const double length = domain->triclinic ? 1.0 : domain->prd[d];
+    image_reach_[d] = domain->periodicity[d] ? static_cast<int>(std::ceil(comm->cutghost[d] / length)) : 0;
+  }
+  candidates_valid_ = true;
+}
+
+/* ----------------------------------------------------------------------
+   true while no pair left out of the candidates can have come within reach:
+   pairs outside the neighbour list stay beyond reach until LAMMPS rebuilds it; a listed
+   pair left out was beyond reach + inner_skin_, and its distance has changed by at most
+   D_i + D_j <= 2 D + S since (D: largest owned-atom displacement on any rank, which
+   bounds the owner of any ghost; S: largest displacement of a periodic image by the box
+   change). Collective when running on several ranks.
+------------------------------------------------------------------------- */
+
+bool PairLubricateBmpoly::candidates_still_valid()
+{
+  const int nlocal = atom->nlocal;
+  if (3 * nlocal != static_cast<int>(x_at_gathering_.size())) return false;
+  const double *x = rows<const double>(atom->x);
+  const double *x0 = x_at_gathering_.data();
+  double d2 = 0;
+  for (int m = 0; m < 3 * nlocal; m += 3) {
+    const double dx = x[m] - x0[m], dy = x[m + 1] - x0[m + 1], dz = x[m + 2] - x0[m + 2];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    d2 = r2 > d2 ? r2 : d2;
+  }
+  if (comm->nprocs > 1) {
+    double all = 0;
+    MPI_Allreduce(&d2, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    d2 = all;
+  }
+  // Box vectors a = (h0, 0, 0), b = (h5, h1, 0), c = (h4, h3, h2) (Voigt order).
+  const double *h = domain->h, *h0 = box_at_gathering_;
+  const double da = std::fabs(h[0] - h0[0]);
+  const double db = std::sqrt((h[5] - h0[5]) * (h[5] - h0[5]) + (h[1] - h0[1]) * (h[1] - h0[1]));
+  const double dc = std::sqrt((h[4] - h0[4]) * (h[4] - h0[4]) + (h[3] - h0[3]) * (h[3] - h0[3]) +
+                              (h[2] - h0[2]) * (h[2] - h0[2]));
+  const double image_shift = image_reach_[0] * da + image_reach_[1] * db + image_reach_[2] * dc;
+  return 2 * std::sqrt(d2) + image_shift < inner_skin_;
+}
+
+/* ----------------------------------------------------------------------
    pairwise lubrication on the particles' own relative motion (Ball & Melrose)
 ------------------------------------------------------------------------- */
 
 void PairLubricateBmpoly::compute_pair_terms()
 {
-  const int inum = list->inum;
-  if (inum == 0) return;
-  // LAMMPS allocates per-atom 3-vectors as one contiguous block (memory->create), so
-  // x[0] can be read as an array of triples: one load less per neighbour than x[j][k].
-  const auto *x = reinterpret_cast<const Triple *>(atom->x[0]);
-  const auto *v = reinterpret_cast<const Triple *>(atom->v[0]);
-  const auto *omega = reinterpret_cast<const Triple *>(atom->omega[0]);
-  auto *f = reinterpret_cast<Triple *>(atom->f[0]);
-  auto *torque = reinterpret_cast<Triple *>(atom->torque[0]);
+  // The same decision on every rank: the list rebuilds and setup() are global, and
+  // candidates_still_valid() reduces over ranks.
+  if (!candidates_valid_ || neighbor->ago == 0 || !candidates_still_valid()) gather_candidates();
+  if (candidates_.empty()) return;
+
+  const auto *x = rows<const Triple>(atom->x);
+  const auto *v = rows<const Triple>(atom->v);
+  const auto *omega = rows<const Triple>(atom->omega);
+  auto *f = rows<Triple>(atom->f);
+  auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int stride = atom->ntypes + 1;
-
-  // Pass 1, the only work for most listed pairs: keep those within the type pair's
-  // reach, (max r_i + max r_j + h_cut)^2 (exact for tabulated pairs, an upper bound for
-  // the others). Branch-free append: about one listed pair in four is kept, unpredictably.
-  int nclose = 0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    if (static_cast<int>(close_.size()) < nclose + jnum) close_.resize(2 * (nclose + jnum));
-    ClosePair *close = close_.data() + nclose;
-    const Triple xi = x[i];
-    const double *reach_sq = type_reach_sq_.data() + type[i] * stride;
-    int kept = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j].x - xi.x, dy = x[j].y - xi.y, dz = x[j].z - xi.z;
-      close[kept] = {i, j};
-      kept += dx * dx + dy * dy + dz * dz < reach_sq[type[j]];
-    }
-    nclose += kept;
-  }
-
-  // Pass 2: the loads of the kept pairs, each on its own: i's quantities are read from
-  // memory and its loads added there, which leaves the registers to the pair's algebra.
+  const double *reach_sq = type_reach_sq_.data();
   const double *type_radius = type_radius_.data();
   const rheo::lubrication::PairPrefactors *prefactors = type_prefactors_.data();
   const rheo::lubrication::Settings settings = lub_;
   const bool tally = vflag_either;
   const bool count_contacts = eflag_global;
   rheo::lubrication::PairPrefactors own;    // pairs whose radii are not their types'
-  const ClosePair *close = close_.data();
 
-  for (int c = 0; c < nclose; c++) {
-    const int i = close[c].i, j = close[c].j;
+  // Each pair on its own: i's quantities are read from memory and its loads added there,
+  // which leaves the registers to the pair's algebra.
+  for (const Candidate &c : candidates_) {
+    const int i = c.i, j = c.j, jw = c.jw;
     const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const int itype = type[i], jtype = type[j];
-    const rheo::lubrication::PairPrefactors *p = &prefactors[itype * stride + jtype];
+    // (max r_i + max r_j + h_cut)^2 of the type pair: exact for tabulated pairs, an upper
+    // bound for the others; most pairs beyond it stop here, before any sqrt.
+    if (rsq >= reach_sq[c.k]) continue;
+    const rheo::lubrication::PairPrefactors *p = &prefactors[c.k];
     double radius_sum;
-    if (radius[i] == type_radius[itype] && radius[j] == type_radius[jtype]) {
+    if (radius[i] == type_radius[type[i]] && radius[j] == type_radius[type[j]]) {
       radius_sum = 2 * p->half_radius_sum;
     } else {
       radius_sum = radius[i] + radius[j];
@@ -261,7 +345,7 @@ void PairLubricateBmpoly::compute_pair_terms()
     if (!(gap < settings.h_cut)) continue;    // zero resistance
     if (count_contacts && gap < 0) {
       // A pair split across ranks under newton off is seen by both: half each.
-      const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      const double weight = jw >= 0 ? 1.0 : 0.5;
       pvector[0] -= weight * gap;
       pvector[1] += weight;
     }
@@ -279,19 +363,20 @@ void PairLubricateBmpoly::compute_pair_terms()
     torque[i].x += loads.torque_i.x;
     torque[i].y += loads.torque_i.y;
     torque[i].z += loads.torque_i.z;
-    if (newton_pair || j < nlocal) {
-      f[j].x -= loads.force_i.x;
-      f[j].y -= loads.force_i.y;
-      f[j].z -= loads.force_i.z;
-      torque[j].x += loads.torque_j.x;
-      torque[j].y += loads.torque_j.y;
-      torque[j].z += loads.torque_j.z;
+    if (jw >= 0) {
+      f[jw].x -= loads.force_i.x;
+      f[jw].y -= loads.force_i.y;
+      f[jw].z -= loads.force_i.z;
+      torque[jw].x += loads.torque_j.x;
+      torque[jw].y += loads.torque_j.y;
+      torque[jw].z += loads.torque_j.z;
     }
     if (tally) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
+      // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const Vec3 fi = loads.force_i;
-      v_tally_tensor(i, j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y, -dz * fi.z,
-                     -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
+      v_tally_tensor(i, jw >= 0 ? jw : j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y,
+                     -dz * fi.z, -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
                      -0.5 * (dy * fi.z + dz * fi.y));
     }
   }

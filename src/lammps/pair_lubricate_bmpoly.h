@@ -14,6 +14,7 @@
 #ifndef RHEO_PAIR_LUBRICATE_BMPOLY_H
 #define RHEO_PAIR_LUBRICATE_BMPOLY_H
 
+#include <unordered_map>
 #include <vector>
 
 #include "lammps/lubrication_resistance.h"
@@ -49,11 +50,33 @@ class PairLubricateBmpoly : public Pair {
   std::vector<double> type_radius_;
   std::vector<rheo::lubrication::PairPrefactors> type_prefactors_;
   std::vector<double> type_reach_sq_;
-  struct ClosePair {
-    int i, j;
-  };
-  std::vector<ClosePair> close_;    // listed pairs within reach, this step (scratch)
 
+  // Candidate pairs: the listed pairs within reach + inner_skin_ (per type pair:
+  // type_candidate_sq_) when they were gathered. Valid until LAMMPS rebuilds its lists or
+  // atoms move enough that a pair left out could come within reach: each step checks
+  // that 2 D + S < inner_skin_, D the largest displacement of an owned atom since the
+  // gathering (over all ranks), S a bound on how far periodic images moved with the box.
+  // Most listed pairs (skin 0.3 against h_cut 0.05 in the seed) are then never looked at.
+  // With newton off, a pair between an atom and the image of another atom owned by the
+  // same rank is kept once, from the atom of smaller ID, and j's loads go to the owner
+  // (the pair is otherwise evaluated twice, once from each side).
+  struct Candidate {
+    int i;     // owned atom
+    int j;     // partner: owned or ghost index, whose position and velocities are used
+    int jw;    // atom receiving j's loads here (j, its owner, or -1: only i's loads)
+    int k;     // type pair index, itype * (ntypes + 1) + jtype
+  };
+  std::vector<Candidate> candidates_;
+  std::vector<double> type_candidate_sq_;
+  std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
+  double box_at_gathering_[6] = {};       // domain->h
+  int image_reach_[3] = {};               // periodic images a ghost can be away, per axis
+  double inner_skin_ = 0;
+  bool candidates_valid_ = false;
+  std::unordered_map<tagint, int> owned_index_;    // scratch of gather_candidates
+
+  void gather_candidates();
+  bool candidates_still_valid();
   void allocate();
   void compute_pair_terms();
   void compute_drag();

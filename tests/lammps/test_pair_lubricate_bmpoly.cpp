@@ -143,6 +143,59 @@ TEST(PairLubricateBmpoly, NewtonOnAndOffGiveSameForces) {
   EXPECT_LT(max_difference(lub_off, lub_on), 1e-12 * max_abs(lub_off));
 }
 
+// Loads after the packing's top half moved at +0.5 and its bottom half at -0.5 along x
+// for 400 steps of 1e-3 (fix move: the motion is prescribed, forces do not feed back),
+// so pairs across the two interfaces approach, touch and separate.
+Loads sheared_loads(const std::string& newton, const std::string& neigh_modify) {
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton " + newton,
+          "read_data " + packing_file(), neigh_modify});
+  l.cmds(kLubricationOnly);
+  l.cmds({"region top block INF INF 7.31905 INF INF INF units box", "group top region top",
+          "group bottom subtract all top", "timestep 0.001", "fix 1 top move linear 0.5 0 0",
+          "fix 2 bottom move linear -0.5 0 0", "run 400"});
+  return loads_of(l.lmp);
+}
+
+TEST(PairLubricateBmpoly, CandidatePairsFollowTheMotion) {
+  // The style evaluates a sub-list of the neighbour list (pairs within reach + 0.03 when
+  // gathered), gathered again when 2 x the largest displacement (+ box change) reaches
+  // 0.03: about every 30 steps here, while LAMMPS rebuilds its list about once. The
+  // loads must equal those with the lists rebuilt, and the candidates gathered, at every
+  // step: to round-off, 1e-12 of max |F|; a pair missed would change them by O(max |F|).
+  for (const std::string newton : {"off", "on"}) {
+    const Loads reused = sheared_loads(newton, "neigh_modify every 1 delay 0 check yes");
+    const Loads rebuilt = sheared_loads(newton, "neigh_modify every 1 delay 0 check no");
+    ASSERT_EQ(reused.size(), 200u);
+    ASSERT_GT(max_abs(reused), 1e-2);
+    EXPECT_LT(max_difference(reused, rebuilt), 1e-12 * max_abs(reused)) << "newton " << newton;
+  }
+}
+
+TEST(PairLubricateBmpoly, CandidatePairsFollowTheBoxDeformation) {
+  // Atoms held in place (fix move at zero velocity) in a box sheared at xy erate 0.05:
+  // only the periodic images across y move (7.3e-4 per step), so only the box term of
+  // the check regathers the candidates (about every 40 steps). Same loads as with the
+  // lists rebuilt at every step, to round-off.
+  for (const std::string newton : {"off", "on"}) {
+    Loads loads[2];
+    int n = 0;
+    for (const std::string check : {"yes", "no"}) {
+      Lmp l;
+      l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton " + newton,
+              "read_data " + packing_file(), "neigh_modify every 1 delay 0 check " + check});
+      l.cmds(kLubricationOnly);
+      // Image flags 0: fix move keeps unwrapped positions, which would otherwise move the
+      // atoms with images in y along with the box.
+      l.cmds({"set group all image 0 0 0", "timestep 0.001", "fix 1 all move linear 0 0 0",
+              "fix 2 all deform 1 xy erate 0.05 remap v", "run 400"});
+      loads[n++] = loads_of(l.lmp);
+    }
+    ASSERT_GT(max_abs(loads[0]), 1e-2);
+    EXPECT_LT(max_difference(loads[0], loads[1]), 1e-12 * max_abs(loads[0])) << "newton " << newton;
+  }
+}
+
 TEST(PairLubricateBmpoly, DiluteStressIsEinsteinStressletSum) {
   // 40 spheres of radius 1 in a box of side 40 (phi = 0.0026), placed on a lattice so that
   // no gap is below h_cut: the pair virial is then exactly the stresslet sum,
