@@ -14,12 +14,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <utility>
 #include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/convergence_report.h"
 #include "analysis/gnuplot_figure.h"
 #include "cli/commands.h"
 #include "run/campaign_runner.h"
@@ -38,8 +39,10 @@ namespace rheo::cli {
 namespace {
 
 struct Rung {
-  std::string axis;   // "base", "timestep", "stiffness_number", "stokes_number", "N", "reference"
-  std::string label;  // e.g. "dt = 0.0227 tau_lub"
+  Rung(std::string axis_, std::string label_, DimensionlessPoint point_)
+      : axis(std::move(axis_)), label(std::move(label_)), point(point_) {}
+  std::string axis;   // "base", "timestep", "stiffness_number", "stokes_number", "N"
+  std::string label;  // e.g. "dt = 0.0227 m/X_A"
   DimensionlessPoint point;
   std::string hash;
   // filled from the database
@@ -160,8 +163,10 @@ int convergence_command(const ConvergenceArgs& args) {
   for (auto& r : rungs) {
     const auto q = run_read_only_query(
         args.db_path,
-        fmt::format("SELECT eta_r, eta_r_err, wall_seconds, strain, status FROM results "
-                    "WHERE point_hash = '{}' LIMIT 1",
+        fmt::format("SELECT r.eta_r, r.eta_r_err, r.wall_seconds, r.strain, r.status, "
+                    "json_extract(p.analysis_json, '$.creation.wall_seconds') "
+                    "FROM results r LEFT JOIN point_results p ON p.run_id = r.run_id "
+                    "WHERE r.point_hash = '{}' LIMIT 1",
                     r.hash));
     if (q.rows.empty()) continue;
     const auto& row = q.rows.front();
@@ -169,55 +174,36 @@ int convergence_command(const ConvergenceArgs& args) {
              std::get<std::string>(row[4]) == "done";
     r.eta_r = number(row[0]);
     r.eta_r_err = number(row[1]);
-    r.wall = number(row[2]);
+    // Cost of the shear run alone: the creation stage is the same for every rung that
+    // shares a packing, and would dominate a short ladder.
+    const double creation = number(row[5]);
+    r.wall = number(row[2]) - (std::isfinite(creation) ? creation : 0.0);
     r.strain = number(row[3]);
     r.cost = r.wall / r.strain;
   }
-  // Reference of each axis: its finest rung (the last one). The base point is compared
-  // with every axis's reference; its error is the largest of them.
-  std::map<std::string, const Rung*> reference;
-  for (const auto& r : rungs)
-    if (r.axis != "base") reference[r.axis] = &r;
-  auto error_against = [](const Rung& r, const Rung& ref, double& error, double& err) {
-    if (!r.done || !ref.done) return;
-    error = (r.eta_r - ref.eta_r) / ref.eta_r;
-    err = &r == &ref ? r.eta_r_err / ref.eta_r : std::hypot(r.eta_r_err, ref.eta_r_err) / ref.eta_r;
-  };
-  Rung& base_rung = rungs.front();
-  for (auto& r : rungs) {
-    if (r.axis == "base") continue;
-    error_against(r, *reference[r.axis], r.error, r.error_err);
+  // Errors against each axis's finest rung, Pareto front, recommendation: pure, in
+  // analysis/convergence_report.h.
+  std::vector<analysis::ConvergenceRow> rows;
+  for (const auto& r : rungs) {
+    analysis::ConvergenceRow row;
+    row.axis = r.axis;
+    row.done = r.done;
+    row.eta_r = r.eta_r;
+    row.eta_r_err = r.eta_r_err;
+    row.cost = r.cost;
+    rows.push_back(row);
   }
-  std::vector<std::pair<std::string, std::pair<double, double>>> base_errors;
-  for (const auto& [axis, ref] : reference) {
-    double e = NAN, ee = NAN;
-    error_against(base_rung, *ref, e, ee);
-    base_errors.push_back({axis, {e, ee}});
-    if (std::isfinite(e) && !(std::abs(e) <= std::abs(base_rung.error))) {
-      base_rung.error = e;
-      base_rung.error_err = ee;
-    }
+  const analysis::ConvergenceReport report = analysis::assess_convergence(rows, args.tolerance);
+  for (std::size_t k = 0; k < rungs.size(); ++k) {
+    rungs[k].error = report.rows[k].error;
+    rungs[k].error_err = report.rows[k].error_err;
+    rungs[k].pareto = report.rows[k].pareto;
   }
   auto is_reference = [&](const Rung& r) {
-    return r.axis != "base" && reference[r.axis] == &r;
+    return report.rows[static_cast<std::size_t>(&r - rungs.data())].reference;
   };
-  // Pareto front over the rungs that are not a reference: none other is both cheaper and
-  // closer to its reference.
-  for (auto& r : rungs) {
-    if (is_reference(r) || !std::isfinite(r.error)) continue;
-    r.pareto = std::none_of(rungs.begin(), rungs.end(), [&](const Rung& o) {
-      return &o != &r && !is_reference(o) && std::isfinite(o.error) && o.cost <= r.cost &&
-             std::abs(o.error) <= std::abs(r.error) &&
-             (o.cost < r.cost || std::abs(o.error) < std::abs(r.error));
-    });
-  }
-  const Rung* best = nullptr;
-  for (const auto& r : rungs) {
-    if (is_reference(r) || !std::isfinite(r.error)) continue;
-    // Within tolerance, or indistinguishable from the reference (2 combined errors).
-    const bool ok = std::abs(r.error) <= args.tolerance || std::abs(r.error) <= 2 * r.error_err;
-    if (ok && (!best || r.cost < best->cost)) best = &r;
-  }
+  const Rung* best = report.recommended >= 0 ? &rungs[report.recommended] : nullptr;
+  const Rung& base_rung = rungs.front();
   const Rung& ref = base_rung;  // for the headline below
   fmt::print("\nconvergence of point {} (phi = {:g}, mu = {:g}); each axis against its "
              "finest rung (marked ref); the base row shows its largest error\n",
@@ -231,8 +217,9 @@ int convergence_command(const ConvergenceArgs& args) {
                r.pareto ? "  pareto" : (is_reference(r) ? "  ref" : ""),
                &r == best ? "  <- recommended" : "");
   }
-  for (const auto& [axis, e] : base_errors)
-    fmt::print("  base against the finest {}: {:+.3f} +- {:.3f}\n", axis, e.first, e.second);
+  for (const auto& e : report.base_errors)
+    fmt::print("  base against the finest {}: {:+.3f} +- {:.3f}\n", e.axis, e.error,
+               e.error_err);
   if (best)
     fmt::print("recommended: {} ({}), |error| {:.3f} <= tolerance {:.3f} or 2 sigma, "
                "{:.1f} s per strain unit\n",
@@ -263,7 +250,7 @@ int convergence_command(const ConvergenceArgs& args) {
     const std::string d_front = figure.data("front.dat", front);
     const std::string d_rec = figure.data("rec.dat", rec);
     figure.render(fmt::format(
-        "set logscale xy\nset xlabel 'wall seconds per strain unit'\n"
+        "set logscale xy\nset xlabel 'wall seconds per strain unit (shear run)'\n"
         "set ylabel '|eta_r - eta_r,ref| / eta_r,ref'\nset key top right\n"
         "set title {}\n"
         "plot {} using 1:2:3 with yerrorbars pt 7 title 'settings (error bar: combined "
