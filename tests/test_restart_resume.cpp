@@ -69,6 +69,19 @@ TEST(RestartResume, JoinedSeriesTakesEachPartUpToTheNextOne) {
   }
 }
 
+TEST(RestartResume, TheRowAtTheRestartStepIsTheEarlierPartsNotTheSetupAfterIt) {
+  const fs::path dir = fresh_dir("restart_boundary_row");
+  std::ofstream(dir / "run.part1.log") << kHeader << rows(0, 250, 50, 0.1, 0);
+  // Resumed from 200: its first row (setup after read_restart) has another stress.
+  std::ofstream(dir / "run.log") << kHeader << "200 0 1 2 3 -999 5 6\n"
+                                 << rows(250, 400, 50, 0.1, 5);
+  const auto series = joined_stress_series(dir, 0.1);
+  ASSERT_EQ(series.samples.size(), 9u);
+  EXPECT_EQ(series.samples[4].step, 200);
+  EXPECT_DOUBLE_EQ(series.samples[4].pressure[3], -200.0);  // part 1's row
+  EXPECT_DOUBLE_EQ(series.samples[5].pressure[3], -250.0);  // then the resumed part's
+}
+
 TEST(RestartResume, APartKilledBeforeItsFirstRowAddsNothing) {
   const fs::path dir = fresh_dir("restart_empty_part");
   std::ofstream(dir / "run.part1.log") << kHeader << rows(0, 250, 50, 0.1, 0);

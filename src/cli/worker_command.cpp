@@ -6,7 +6,8 @@
 // overlap (creation.json; above kMaxCreationOverlap the worker fails the point); in.run in
 // a fresh instance, and with target_error the same run continued in chunks until the
 // relative standard error of eta_r meets the target or max_strain is reached (stop.json).
-// docs/numerics.md explains both.
+// docs/numerics.md explains both. A killed point retried from its restart file runs
+// in.resume instead of both stages, and continues the same chunks (docs/scaling.md).
 #include <fmt/format.h>
 #include <mpi.h>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 #include "cli/commands.h"
 #include "lammps/lammps_session.h"
 #include "run/log_parser.h"
+#include "run/restart_resume.h"
 #include "run/run_summary.h"
 #include "spec/lammps_mapping.h"
 #include "spec/parameter_keys.h"
@@ -48,13 +50,6 @@ DimensionlessPoint read_point(const char* path) {
 void write_json(const char* path, const nlohmann::json& json) {
   std::ofstream(std::string(path) + ".partial") << json.dump(1) << "\n";
   std::rename((std::string(path) + ".partial").c_str(), path);
-}
-
-std::string read_text(const char* path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -99,11 +94,15 @@ int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_C
   return ok ? 0 : 3;
 }
 
+// input: in.run, or in.resume for a point continued from its restart file; either way the
+// chunks decide on the whole series, the parts logged before a kill (run.part<k>.log)
+// joined with run.log, as the runner will store it.
 int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
-                int rank) {
+                int rank, const char* input) {
   LammpsInstance lmp("run.log", comm);
-  lmp.file("in.run");
+  lmp.file(input);
   if (!(point.target_error > 0)) return 0;
+  const bool resumed = std::strcmp(input, "in.resume") == 0;
 
   const double max_strain = point.max_strain > 0 ? point.max_strain : 10 * point.strain;
   const double strain_per_step = s.shear_rate * s.timestep;
@@ -115,7 +114,7 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     int decision = 0;  // 0 continue, 1 stop; decided on rank 0 and broadcast
     double next_strain = 0;
     if (rank == 0) {
-      const auto series = stress_series_from_log(parse_lammps_log(read_text("run.log")));
+      const auto series = joined_stress_series(".", s.timestep);
       strain = series.samples.empty() ? 0 : series.samples.back().step * strain_per_step;
       if (auto unstable = instability_reason(series, s)) {
         reason = "unstable";
@@ -152,7 +151,11 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     MPI_Bcast(&next_strain, 1, MPI_DOUBLE, 0, comm);
     if (decision) break;
     const long long steps = std::max(1LL, std::llround(next_strain / strain_per_step));
-    lmp.command(fmt::format("run {} pre no post no", steps));
+    // `pre yes` (the default): fix deform derives its tilt schedule and box rate at setup
+    // from this run's first and last step. With `pre no` a chunk kept the schedule of the
+    // run before: the tilt jumped back to that run's start and swept it again over this
+    // chunk's length (seen with xy in the thermo output).
+    lmp.command(fmt::format("run {} post no", steps));
     ++chunks;
   }
   if (rank == 0)
@@ -160,7 +163,8 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
                              {"target_error", point.target_error},
                              {"max_strain", max_strain},
                              {"strain", strain},
-                             {"chunks", chunks},
+                             {"chunks", chunks},  // of this attempt
+                             {"resumed", resumed},
                              {"relative_error", std::isfinite(rel_error)
                                                     ? nlohmann::json(rel_error)
                                                     : nlohmann::json(nullptr)}});
@@ -182,8 +186,12 @@ int worker_main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int status = 0;
-  if (access("in.resume", R_OK) == 0) {
-    // A killed point continued from its newest restart file (docs/scaling.md).
+  if (access("in.resume", R_OK) == 0 && access("point.json", R_OK) == 0) {
+    // A killed point continued from its newest restart file (docs/scaling.md), with the
+    // rest of its chunks when it runs to a target error.
+    const DimensionlessPoint point = read_point("point.json");
+    status = shear_stage(point, map_to_lammps(point), MPI_COMM_WORLD, rank, "in.resume");
+  } else if (access("in.resume", R_OK) == 0) {
     run_lammps_stages({{"in.resume", "run.log"}}, MPI_COMM_WORLD);
   } else if (access("point.json", R_OK) != 0) {
     // A folder rendered by hand (rheo-campaign render): the two stages as they are.
@@ -192,7 +200,7 @@ int worker_main(int argc, char** argv) {
     const DimensionlessPoint point = read_point("point.json");
     const LammpsSettings settings = map_to_lammps(point);
     status = create_stage(point, settings, MPI_COMM_WORLD, rank);
-    if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank);
+    if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank, "in.run");
   }
   MPI_Finalize();
   return status;

@@ -208,9 +208,17 @@ void render_point_inputs(const std::string& template_dir, const LammpsSettings& 
 
 void render_resume_input(const std::string& template_dir, const LammpsSettings& settings,
                          const DimensionlessPoint& point, const std::string& out_dir,
-                         double restart_every_strain) {
+                         double restart_every_strain, std::int64_t restart_step) {
   auto values = template_values(settings, point);
   values["restart_command"] = restart_command(restart_every_steps(settings, restart_every_strain));
+  // A run to a target error killed in a later chunk (restart step >= run_steps) goes on
+  // for one thermo interval, and the worker continues its chunks from there. Not 0 steps:
+  // fix deform takes its box rate from the run's length, so a 0-step run would have none,
+  // and its setup row at the restart step would be stored with the wrong stress.
+  const std::int64_t upto =
+      point.target_error > 0 ? std::max(settings.run_steps, restart_step + settings.thermo_every)
+                             : settings.run_steps;
+  values["resume_upto_step"] = integer(upto);
   render_files(template_dir, out_dir, values, {kResumeInputFile});
 }
 

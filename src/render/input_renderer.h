@@ -44,10 +44,13 @@ std::int64_t restart_every_steps(const LammpsSettings& settings, double strain_i
 void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
                          const DimensionlessPoint& point, const std::string& out_dir,
                          double restart_every_strain);
-// template_dir/in.resume into out_dir: continues the shear run from restart.resume.
+// template_dir/in.resume into out_dir: continues the shear run from restart.resume,
+// written at restart_step, up to run_steps ({{resume_upto_step}}). A target-error point
+// killed in a chunk past run_steps runs one thermo interval past the restart step instead
+// (`run N upto` refuses a step in the past), and the worker continues its chunks.
 void render_resume_input(const std::string& template_dir, const LammpsSettings& settings,
                          const DimensionlessPoint& point, const std::string& out_dir,
-                         double restart_every_strain);
+                         double restart_every_strain, std::int64_t restart_step);
 
 // Renders template_dir/in.create and template_dir/in.run into out_dir (created if
 // missing). Throws std::runtime_error when a template cannot be read or a file written.

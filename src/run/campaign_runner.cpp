@@ -246,7 +246,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
       if (restart) {
         prepare_resume(dir, *restart);
         render_resume_input(options.template_dir, record.settings, record.point, dir.string(),
-                            options.restart_every_strain);
+                            options.restart_every_strain, *restart);
         if (options.show_progress)
           fmt::print("{} phi={:g}: resuming from the restart file of step {}\n", record.hash,
                      record.point.phi, *restart);

@@ -224,7 +224,7 @@ StressSeries stress_series_from_log(const ParsedLog& log, const StressLogOptions
     }
     StressSeries series;
     if (block->rows.empty()) return series;
-    // A shear run continued in chunks (`run N pre no post no`, target_error) prints one
+    // A shear run continued in chunks (`run N post no`, target_error) prints one
     // block per chunk, each starting with the last row of the one before: join them.
     auto start = block;
     while (step && std::next(start) != log.blocks.rend()) {

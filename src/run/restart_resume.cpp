@@ -147,8 +147,14 @@ StressSeries joined_stress_series(const fs::path& dir, double timestep,
     std::optional<std::int64_t> next_start;
     for (std::size_t j = k + 1; j < pieces.size() && !next_start; ++j)
       if (!pieces[j].empty()) next_start = pieces[j].front().step;
-    for (const auto& s : pieces[k])
-      if (last || !next_start || s.step < *next_start) joined.push_back(s);
+    // The row at the restart step is the earlier part's: the resumed part's first row is
+    // its setup after read_restart, forces recomputed with full-step velocities, which
+    // the lubrication stress depends on (measured 5 % off the row of the uninterrupted run).
+    for (const auto& s : pieces[k]) {
+      if (!last && next_start && s.step > *next_start) continue;
+      if (!joined.empty() && s.step <= joined.back().step) continue;
+      joined.push_back(s);
+    }
   }
   StressSeries series;
   if (joined.empty()) return series;

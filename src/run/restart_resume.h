@@ -29,8 +29,9 @@ void prepare_resume(const std::filesystem::path& dir, std::int64_t step);
 // Removes restart.<step> and restart.resume of dir.
 void remove_restart_files(const std::filesystem::path& dir);
 
-// The shear series of a point run in parts: each part's rows up to the first step of the
-// next part, then all of the last (run.log); step from the first row of part 1 and
+// The shear series of a point run in parts: each part's rows up to and including the
+// first step of the next part (whose own row there, a setup after read_restart, is
+// dropped), then the rest of the last (run.log); step from the first row of part 1 and
 // time = step * timestep (LAMMPS's Time restarts after read_restart + timestep). Without
 // parts: the series of run.log as it is. Throws like stress_series_from_log.
 StressSeries joined_stress_series(const std::filesystem::path& dir, double timestep);
