@@ -195,8 +195,19 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (eflag_global) pvector[0] = pvector[1] = 0.0;
-  if (pair_terms_on_) compute_pair_terms();
-  if (drag_on_) compute_drag();
+  // Candidates may be reused unless LAMMPS rebuilt its lists or setup() ran (the same on
+  // every rank), and then only after the displacement check (collective). With the drag
+  // on, its loop over the owned atoms measures the displacements as well.
+  const bool reuse = pair_terms_on_ && candidates_valid_ && neighbor->ago != 0;
+  double displacement_sq = 0;
+  if (drag_on_)
+    displacement_sq = reuse ? compute_drag<true>() : compute_drag<false>();
+  else if (reuse)
+    displacement_sq = max_displacement_sq();
+  if (pair_terms_on_) {
+    if (!reuse || !candidates_still_valid(displacement_sq)) gather_candidates();
+    compute_pair_terms();
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -261,13 +272,13 @@ void PairLubricateBmpoly::gather_candidates()
    pair left out was beyond reach + inner_skin_, and its distance has changed by at most
    D_i + D_j <= 2 D + S since (D: largest owned-atom displacement on any rank, which
    bounds the owner of any ghost; S: largest displacement of a periodic image by the box
-   change). Collective when running on several ranks.
+   change). d2: this rank's largest squared displacement; collective on several ranks.
 ------------------------------------------------------------------------- */
 
-bool PairLubricateBmpoly::candidates_still_valid()
+double PairLubricateBmpoly::max_displacement_sq() const
 {
   const int nlocal = atom->nlocal;
-  if (3 * nlocal != static_cast<int>(x_at_gathering_.size())) return false;
+  if (3 * nlocal != static_cast<int>(x_at_gathering_.size())) return HUGE_VAL;
   const double *x = rows<const double>(atom->x);
   const double *x0 = x_at_gathering_.data();
   double d2 = 0;
@@ -276,6 +287,11 @@ bool PairLubricateBmpoly::candidates_still_valid()
     const double r2 = dx * dx + dy * dy + dz * dz;
     d2 = r2 > d2 ? r2 : d2;
   }
+  return d2;
+}
+
+bool PairLubricateBmpoly::candidates_still_valid(double d2)
+{
   if (comm->nprocs > 1) {
     double all = 0;
     MPI_Allreduce(&d2, &all, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -297,9 +313,6 @@ bool PairLubricateBmpoly::candidates_still_valid()
 
 void PairLubricateBmpoly::compute_pair_terms()
 {
-  // The same decision on every rank: the list rebuilds and setup() are global, and
-  // candidates_still_valid() reduces over ranks.
-  if (!candidates_valid_ || neighbor->ago == 0 || !candidates_still_valid()) gather_candidates();
   if (candidates_.empty()) return;
 
   const auto *x = rows<const Triple>(atom->x);
@@ -387,13 +400,13 @@ void PairLubricateBmpoly::compute_pair_terms()
    and its stresslet -(20/3) pi eta a^3 E_inf in the virial
 ------------------------------------------------------------------------- */
 
-void PairLubricateBmpoly::compute_drag()
+template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
-  double **f = atom->f;
-  double **torque = atom->torque;
+  const auto *x = rows<const Triple>(atom->x);
+  const auto *v = rows<const Triple>(atom->v);
+  const auto *omega = rows<const Triple>(atom->omega);
+  auto *f = rows<Triple>(atom->f);
+  auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
   const int nlocal = atom->nlocal;
 
@@ -402,15 +415,40 @@ void PairLubricateBmpoly::compute_drag()
   const Vec3 omega_inf = flow.angular_velocity();
   double strain_rate[6];
   flow.strain_rate(strain_rate);
+  // u_inf = u_lo + Gamma (x - x_lo) as in ImposedFlow::velocity_at, without the zero
+  // lower triangle of Gamma (LAMMPS's box matrix is upper triangular): same numbers.
+  const auto &g = flow.gradient;
+  const Vec3 lo = flow.origin, u_lo = flow.origin_velocity;
+
+  const Triple *x0 = measure_displacement ? reinterpret_cast<const Triple *>(x_at_gathering_.data()) : nullptr;
+  if (measure_displacement && 3 * nlocal != static_cast<int>(x_at_gathering_.size())) {
+    compute_drag<false>();
+    return HUGE_VAL;    // atoms changed: gather again
+  }
+  double d2 = 0;
 
   for (int i = 0; i < nlocal; i++) {
-    const Vec3 xi = vec3(x[i]);
+    const double dx = x[i].x - lo.x, dy = x[i].y - lo.y, dz = x[i].z - lo.z;
+    const Vec3 u_inf{u_lo.x + (g[0][0] * dx + g[0][1] * dy + g[0][2] * dz),
+                     u_lo.y + (g[1][1] * dy + g[1][2] * dz), u_lo.z + g[2][2] * dz};
     const auto drag = rheo::lubrication::stokes_drag(
-        radius[i], lub_.viscosity, vec3(v[i]) - flow.velocity_at(xi), vec3(omega[i]) - omega_inf);
-    add_to(f[i], drag.force);
-    add_to(torque[i], drag.torque);
+        radius[i], lub_.viscosity, Vec3{v[i].x, v[i].y, v[i].z} - u_inf,
+        Vec3{omega[i].x - omega_inf.x, omega[i].y - omega_inf.y, omega[i].z - omega_inf.z});
+    f[i].x += drag.force.x;
+    f[i].y += drag.force.y;
+    f[i].z += drag.force.z;
+    torque[i].x += drag.torque.x;
+    torque[i].y += drag.torque.y;
+    torque[i].z += drag.torque.z;
+    if (measure_displacement) {
+      const double ex = x[i].x - x0[i].x, ey = x[i].y - x0[i].y, ez = x[i].z - x0[i].z;
+      const double r2 = ex * ex + ey * ey + ez * ez;
+      d2 = r2 > d2 ? r2 : d2;
+    }
+  }
 
-    if (vflag_either) {
+  if (vflag_either) {
+    for (int i = 0; i < nlocal; i++) {
       const double s = -rheo::lubrication::stresslet_coefficient(radius[i], lub_.viscosity);
       if (vflag_global)
         for (int k = 0; k < 6; k++) virial[k] += s * strain_rate[k];
@@ -418,4 +456,5 @@ void PairLubricateBmpoly::compute_drag()
         for (int k = 0; k < 6; k++) vatom[i][k] += s * strain_rate[k];
     }
   }
+  return d2;
 }

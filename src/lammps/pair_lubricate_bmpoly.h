@@ -76,10 +76,13 @@ class PairLubricateBmpoly : public Pair {
   std::unordered_map<tagint, int> owned_index_;    // scratch of gather_candidates
 
   void gather_candidates();
-  bool candidates_still_valid();
+  bool candidates_still_valid(double max_displacement_sq);
+  double max_displacement_sq() const;    // of owned atoms since the gathering
   void allocate();
   void compute_pair_terms();
-  void compute_drag();
+  // Adds the drag; returns the largest squared displacement of an owned atom since the
+  // candidates were gathered when asked to measure it (one loop over the atoms).
+  template <bool measure_displacement> double compute_drag();
 };
 
 }    // namespace LAMMPS_NS
