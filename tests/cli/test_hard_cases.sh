@@ -1,5 +1,5 @@
 # Hard cases of the numerics (docs/numerics.md, "Hard cases"): each asserts its outcome
-# (no NaN, bounded overlap, a clear status or error). Runs are short (strain 0.02-0.5,
+# (no NaN, bounded overlap, a clear status or error). Runs are short (strain 0.02-2,
 # N ~ 60-260) so the whole script takes a few minutes on 2 cores.
 source "$(dirname "$0")/lib.sh"
 
@@ -38,8 +38,9 @@ case_run() {  # $1 name, $2 extra keys, $3 expected exit status
 # Creation near random close packing (size ratio 1.4): compressed from phi = 0.3.
 case_run phi062 ', "phi": 0.62' 0 && expect_done "$WORK/phi062.db" "phi = 0.62 creation"
 case_run phi064 ', "phi": 0.64' 0 && expect_done "$WORK/phi064.db" "phi = 0.64 creation"
-# phi = 0.60 sheared (0.2 strain here to keep the test short; docs/numerics.md has longer).
-case_run phi060 ', "phi": 0.60, "strain": 0.2' 0 && expect_done "$WORK/phi060.db" "phi = 0.60 shear"
+# phi = 0.60 sheared for 2 strain units: done means the runner's instability check (no
+# negative-stress excursions, finite and bounded stress) passed on the whole series.
+case_run phi060 ', "phi": 0.60, "strain": 2' 0 && expect_done "$WORK/phi060.db" "phi = 0.60 shear"
 # Size ratio 4 (a bigger box so the large spheres fit: N = 58).
 case_run ratio4 ', "size_ratio": 4, "a_over_L": 0.04, "phi": 0.45' 0 &&
   expect_done "$WORK/ratio4.db" "size ratio 4"
