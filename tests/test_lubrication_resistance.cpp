@@ -316,4 +316,48 @@ TEST(LubricationResistance, LogPositiveMatchesStdLog) {
   EXPECT_TRUE(std::isnan(log_positive(std::nan(""))));
 }
 
+#if defined(RHEO_LUBRICATION_LANES)
+// Four lanes (the pair style's AVX2 loop) give the double version's numbers bit for bit.
+__attribute__((target("avx2"))) void expect_lanes_match(const std::vector<double>& gaps) {
+  const PairPrefactors p = pair_prefactors(1.4, 1, settings());
+  for (size_t g = 0; g + 3 < gaps.size(); g += 4) {
+    const Double4 gap{gaps[g], gaps[g + 1], gaps[g + 2], gaps[g + 3]};
+    const PairPrefactorsT<Double4> p4{
+        Double4{} + p.half_radius_sum, Double4{} + p.xa_inverse_gap, Double4{} + p.xa_log,
+        Double4{} + p.ya_log,          Double4{} + p.yb_i_log,       Double4{} + p.yb_j_log,
+        Double4{} + p.yc11_log,        Double4{} + p.yc12_log,       Double4{} + p.yc22_log};
+    const Double4 x = 1.7 / (gap + 0.02);    // positive: gaps are above -0.01
+    const Double4 log4 = log_positive(x);
+    const auto r4 = close_pair_resistance(p4, gap, settings());
+    const Vec3T<Double4> n{Double4{} + kN.x, Double4{} + kN.y, Double4{} + kN.z};
+    const Vec3T<Double4> du{gap * 3.0, gap - 0.2, Double4{} + 0.4};
+    const Vec3T<Double4> wi{Double4{} + 0.1, gap * -7.0, Double4{} + 0.3};
+    const Vec3T<Double4> wj{gap + 0.5, Double4{} - 0.6, gap * gap};
+    const auto l4 = pair_loads(r4, n, {du, wi, wj});
+    for (int lane = 0; lane < 4; lane++) {
+      const double h = gap[lane];
+      EXPECT_EQ(log4[lane], log_positive(1.7 / (h + 0.02)));
+      const PairResistance r = resistance_at_gap(p, h, settings());
+      EXPECT_EQ(r4.x_a[lane], r.x_a);
+      EXPECT_EQ(r4.y_c_22[lane], r.y_c_22);
+      const PairLoads l = pair_loads(r, kN, {{h * 3.0, h - 0.2, 0.4}, {0.1, h * -7.0, 0.3},
+                                             {h + 0.5, -0.6, h * h}});
+      EXPECT_EQ(l4.force_i.x[lane], l.force_i.x);
+      EXPECT_EQ(l4.force_i.z[lane], l.force_i.z);
+      EXPECT_EQ(l4.torque_i.y[lane], l.torque_i.y);
+      EXPECT_EQ(l4.torque_j.x[lane], l.torque_j.x);
+    }
+  }
+}
+
+TEST(LubricationResistance, FourLanesMatchDoubleBitForBit) {
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
+  std::vector<double> gaps;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-0.01, kHCut);    // clamped and open gaps
+  for (int n = 0; n < 4000; n++) gaps.push_back(u(rng));
+  expect_lanes_match(gaps);
+}
+#endif
+
 }  // namespace

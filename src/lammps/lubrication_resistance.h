@@ -21,19 +21,38 @@
 
 namespace rheo::lubrication {
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
+// The per-pair functions are templates on the number type R: double, or Double4 (four
+// pairs, one per lane) for the pair style's loop. Each lane does the operations of the double version in the same order, so the
+// numbers are the same bit for bit.
+template <class R> struct Vec3T {
+  R x{}, y{}, z{};
 };
+using Vec3 = Vec3T<double>;
 
-inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
-inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) {
+template <class R> Vec3T<R> operator+(Vec3T<R> a, Vec3T<R> b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class R> Vec3T<R> operator-(Vec3T<R> a, Vec3T<R> b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class R> Vec3T<R> operator-(Vec3T<R> a) { return {-a.x, -a.y, -a.z}; }
+template <class R> Vec3T<R> operator*(R s, Vec3T<R> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class R> R dot(Vec3T<R> a, Vec3T<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class R> Vec3T<R> cross(Vec3T<R> a, Vec3T<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// Four pairs per AVX2 register: the pair style compiles that loop for AVX2 (no FMA, so
+// no contraction) and uses it when the CPU has it.
+#define RHEO_LUBRICATION_LANES 1
+// Passed by value only between inlined functions of the AVX2 loop: the ABI note about
+// 32-byte vectors without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double Double4 __attribute__((vector_size(32)));
+typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
+#endif
 
 // Natural logarithm of a positive normal number, for the ln(1/xi) of every close pair:
 // inline, because a libm call in the pair loop clobbers every vector register around it,
@@ -42,6 +61,21 @@ inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
 // s^17: |s| <= 3 - 2 sqrt(2), so the truncation is < 1e-15 relative to ln m, and k ln 2
 // and ln m never cancel by more than a factor 3. Zero, negative, subnormal, infinite and
 // NaN arguments go to std::log. Tested against std::log (test_lubrication_resistance).
+template <class R> RHEO_LUBRICATION_INLINE R log_of_reduced(R m, R k) {
+  const R s = (m - 1.0) / (m + 1.0);    // m - 1 is exact
+  const R z = s * s;
+  R p = z * (1.0 / 17) + 1.0 / 15;
+  p = p * z + 1.0 / 13;
+  p = p * z + 1.0 / 11;
+  p = p * z + 1.0 / 9;
+  p = p * z + 1.0 / 7;
+  p = p * z + 1.0 / 5;
+  p = p * z + 1.0 / 3;
+  p = p * z + 1.0;
+  constexpr double ln2 = 0.693147180559945309417;
+  return k * ln2 + (s + s) * p;
+}
+
 RHEO_LUBRICATION_INLINE double log_positive(double x) {
   std::uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
@@ -54,20 +88,25 @@ RHEO_LUBRICATION_INLINE double log_positive(double x) {
   const std::uint64_t m_bits = bits - (t & 0xfff0000000000000ULL);
   double m;
   std::memcpy(&m, &m_bits, sizeof m);
-  const double s = (m - 1) / (m + 1);    // m - 1 is exact
-  const double z = s * s;
-  double p = 1.0 / 17;
-  p = p * z + 1.0 / 15;
-  p = p * z + 1.0 / 13;
-  p = p * z + 1.0 / 11;
-  p = p * z + 1.0 / 9;
-  p = p * z + 1.0 / 7;
-  p = p * z + 1.0 / 5;
-  p = p * z + 1.0 / 3;
-  p = p * z + 1.0;
-  constexpr double ln2 = 0.693147180559945309417;
-  return static_cast<double>(k) * ln2 + (s + s) * p;
+  return log_of_reduced(m, static_cast<double>(k));
 }
+
+#if defined(RHEO_LUBRICATION_LANES)
+// Four lanes: the same bits and operations; k is converted through 2^52 + k + 2048
+// (exact, as the cast above), there being no vector 64-bit arithmetic shift or
+// integer-to-double conversion before AVX-512.
+RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
+  const Bits4 bits = reinterpret_cast<Bits4>(x);
+  const auto outside = (bits - 0x0010000000000000ULL) >= 0x7fe0000000000000ULL;
+  if (outside[0] | outside[1] | outside[2] | outside[3])
+    return Double4{log_positive(x[0]), log_positive(x[1]), log_positive(x[2]), log_positive(x[3])};
+  const Bits4 t = bits - 0x3fe6a09e667f3bcdULL;
+  const Bits4 m_bits = bits - (t & 0xfff0000000000000ULL);
+  const Bits4 k_biased = ((t + (0x800ULL << 52)) >> 52) | 0x4330000000000000ULL;
+  const Double4 k = reinterpret_cast<Double4>(k_biased) - (4503599627370496.0 + 2048.0);
+  return log_of_reduced(reinterpret_cast<Double4>(m_bits), k);
+}
+#endif
 
 // The style's settings: fluid viscosity, gap regularisation and cutoff (surface gaps in
 // distance units), and which terms are on.
@@ -81,15 +120,16 @@ struct Settings {
 // Dimensional resistance coefficients of one pair (i, j) at one gap.
 // Force units per velocity for x_a, y_a; force per angular velocity for y_b_*; torque per
 // angular velocity for y_c_*.
-struct PairResistance {
-  double x_a = 0;     // squeeze: 6 pi eta a_i X^A_11
-  double y_a = 0;     // shear: 6 pi eta a_i Y^A_11
-  double y_b_i = 0;   // shear-rotation seen from i: 4 pi eta a_i^2 Y^B_11(beta)
-  double y_b_j = 0;   // shear-rotation seen from j: 4 pi eta a_j^2 Y^B_11(1/beta)
-  double y_c_11 = 0;  // rotation of i: 8 pi eta a_i^3 Y^C_11(beta)
-  double y_c_12 = 0;  // rotation coupling: pi eta (a_i + a_j)^3 Y^C_12(beta)
-  double y_c_22 = 0;  // rotation of j: 8 pi eta a_j^3 Y^C_11(1/beta)
+template <class R> struct PairResistanceT {
+  R x_a{};     // squeeze: 6 pi eta a_i X^A_11
+  R y_a{};     // shear: 6 pi eta a_i Y^A_11
+  R y_b_i{};   // shear-rotation seen from i: 4 pi eta a_i^2 Y^B_11(beta)
+  R y_b_j{};   // shear-rotation seen from j: 4 pi eta a_j^2 Y^B_11(1/beta)
+  R y_c_11{};  // rotation of i: 8 pi eta a_i^3 Y^C_11(beta)
+  R y_c_12{};  // rotation coupling: pi eta (a_i + a_j)^3 Y^C_12(beta)
+  R y_c_22{};  // rotation of j: 8 pi eta a_j^3 Y^C_11(1/beta)
 };
+using PairResistance = PairResistanceT<double>;
 
 // Leading coefficients of the resistance functions for beta = a_j / a_i (Jeffrey & Onishi
 // 1984; Jeffrey 1992). Each multiplies 1/xi or ln(1/xi) with xi = 2h / (a_i + a_j).
@@ -108,17 +148,18 @@ struct ResistanceFunctionCoefficients {
 // only, so the pair style can tabulate it per type pair when every atom of a type has
 // the same radius. With 1/xi = (a_i + a_j) / (2h), each coefficient of PairResistance is
 // (prefactor / h) or (prefactor * ln(1/xi)).
-struct PairPrefactors {
-  double half_radius_sum = 0;  // (a_i + a_j) / 2: ln(1/xi) = ln(half_radius_sum / h)
-  double xa_inverse_gap = 0;   // 6 pi eta a_i X^A_11[1/xi] (a_i + a_j) / 2, times 1/h
-  double xa_log = 0;           // 6 pi eta a_i X^A_11[log]
-  double ya_log = 0;           // 6 pi eta a_i Y^A_11[log]
-  double yb_i_log = 0;         // 4 pi eta a_i^2 Y^B_11[log](beta)
-  double yb_j_log = 0;         // 4 pi eta a_j^2 Y^B_11[log](1/beta)
-  double yc11_log = 0;         // 8 pi eta a_i^3 Y^C_11[log](beta)
-  double yc12_log = 0;         // pi eta (a_i + a_j)^3 Y^C_12[log](beta)
-  double yc22_log = 0;         // 8 pi eta a_j^3 Y^C_11[log](1/beta)
+template <class R> struct PairPrefactorsT {
+  R half_radius_sum{};  // (a_i + a_j) / 2: ln(1/xi) = ln(half_radius_sum / h)
+  R xa_inverse_gap{};   // 6 pi eta a_i X^A_11[1/xi] (a_i + a_j) / 2, times 1/h
+  R xa_log{};           // 6 pi eta a_i X^A_11[log]
+  R ya_log{};           // 6 pi eta a_i Y^A_11[log]
+  R yb_i_log{};         // 4 pi eta a_i^2 Y^B_11[log](beta)
+  R yb_j_log{};         // 4 pi eta a_j^2 Y^B_11[log](1/beta)
+  R yc11_log{};         // 8 pi eta a_i^3 Y^C_11[log](beta)
+  R yc12_log{};         // pi eta (a_i + a_j)^3 Y^C_12[log](beta)
+  R yc22_log{};         // 8 pi eta a_j^3 Y^C_11[log](1/beta)
 };
+using PairPrefactors = PairPrefactorsT<double>;
 
 inline PairPrefactors pair_prefactors(double a_i, double a_j, const Settings& s) {
   using F = ResistanceFunctionCoefficients;
@@ -141,15 +182,24 @@ inline PairPrefactors pair_prefactors(double a_i, double a_j, const Settings& s)
 
 // Resistance of a pair with prefactors p at surface gap h. Zero for h >= h_cut; for
 // h < h_min (overlapping pairs included) the value at h_min. One division and one log.
-RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p, double gap,
-                                                         const Settings& s) {
-  PairResistance r;
-  if (!(gap < s.h_cut)) return r;
-  const double h = gap > s.h_min ? gap : s.h_min;
-  const double inverse_h = 1 / h;
+RHEO_LUBRICATION_INLINE double larger(double a, double b) { return a > b ? a : b; }
+#if defined(RHEO_LUBRICATION_LANES)
+RHEO_LUBRICATION_INLINE Double4 larger(Double4 a, double b) {
+  const Double4 bb{b, b, b, b};
+  return a > bb ? a : bb;
+}
+#endif
+
+// Resistance of a pair closer than h_cut (not checked: see resistance_at_gap).
+template <class R>
+RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefactorsT<R>& p, R gap,
+                                                                 const Settings& s) {
+  PairResistanceT<R> r;
+  const R h = larger(gap, s.h_min);
+  const R inverse_h = 1.0 / h;
   r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
-  const double log_xi = log_positive(p.half_radius_sum * inverse_h);  // ln(1/xi)
+  const R log_xi = log_positive(p.half_radius_sum * inverse_h);  // ln(1/xi)
   r.x_a += p.xa_log * log_xi;
   r.y_a = p.ya_log * log_xi;
   r.y_b_i = p.yb_i_log * log_xi;
@@ -160,6 +210,12 @@ RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p
   return r;
 }
 
+RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p, double gap,
+                                                         const Settings& s) {
+  if (!(gap < s.h_cut)) return {};
+  return close_pair_resistance(p, gap, s);
+}
+
 // Resistance of a pair with radii a_i, a_j and surface gap h (the same numbers as
 // resistance_at_gap(pair_prefactors(a_i, a_j, s), h, s), which is what it does).
 inline PairResistance pair_resistance(double a_i, double a_j, double gap, const Settings& s) {
@@ -167,18 +223,20 @@ inline PairResistance pair_resistance(double a_i, double a_j, double gap, const 
 }
 
 // Motion of the pair: velocity of j relative to i, and the two angular velocities.
-struct PairMotion {
-  Vec3 relative_velocity;  // u_j - u_i
-  Vec3 omega_i;
-  Vec3 omega_j;
+template <class R> struct PairMotionT {
+  Vec3T<R> relative_velocity;  // u_j - u_i
+  Vec3T<R> omega_i;
+  Vec3T<R> omega_j;
 };
+using PairMotion = PairMotionT<double>;
 
 // Force on i (the force on j is its negative) and the torques on i and j.
-struct PairLoads {
-  Vec3 force_i;
-  Vec3 torque_i;
-  Vec3 torque_j;
+template <class R> struct PairLoadsT {
+  Vec3T<R> force_i;
+  Vec3T<R> torque_i;
+  Vec3T<R> torque_j;
 };
+using PairLoads = PairLoadsT<double>;
 
 // Loads of a pair with unit vector n from i to j. Exactly antisymmetric in force, and
 // unchanged when i and j are swapped (with n -> -n), by construction of the coefficients:
@@ -188,24 +246,25 @@ struct PairLoads {
 // evaluated in the equivalent form F_i = Y_A du + (X_A - Y_A)(du.n) n + (Y_B,i w_i +
 // Y_B,j w_j) x n, T = Y_B (du x n) - (c_i w_i + c_j w_j) + (c_i w_i.n + c_j w_j.n) n
 // (fewer operations in the pair style's inner loop; equal up to round-off).
-RHEO_LUBRICATION_INLINE PairLoads pair_loads(const PairResistance& r, Vec3 n,
-                                             const PairMotion& m) {
-  const Vec3 du = m.relative_velocity;
-  const Vec3 wi = m.omega_i;
-  const Vec3 wj = m.omega_j;
-  const double du_n = du.x * n.x + du.y * n.y + du.z * n.z;
-  const double wi_n = wi.x * n.x + wi.y * n.y + wi.z * n.z;
-  const double wj_n = wj.x * n.x + wj.y * n.y + wj.z * n.z;
-  const double normal = (r.x_a - r.y_a) * du_n;
-  const Vec3 w{r.y_b_i * wi.x + r.y_b_j * wj.x, r.y_b_i * wi.y + r.y_b_j * wj.y,
+template <class R>
+RHEO_LUBRICATION_INLINE PairLoadsT<R> pair_loads(const PairResistanceT<R>& r, Vec3T<R> n,
+                                                 const PairMotionT<R>& m) {
+  const Vec3T<R> du = m.relative_velocity;
+  const Vec3T<R> wi = m.omega_i;
+  const Vec3T<R> wj = m.omega_j;
+  const R du_n = du.x * n.x + du.y * n.y + du.z * n.z;
+  const R wi_n = wi.x * n.x + wi.y * n.y + wi.z * n.z;
+  const R wj_n = wj.x * n.x + wj.y * n.y + wj.z * n.z;
+  const R normal = (r.x_a - r.y_a) * du_n;
+  const Vec3T<R> w{r.y_b_i * wi.x + r.y_b_j * wj.x, r.y_b_i * wi.y + r.y_b_j * wj.y,
                r.y_b_i * wi.z + r.y_b_j * wj.z};
-  PairLoads loads;
+  PairLoadsT<R> loads;
   loads.force_i = {r.y_a * du.x + normal * n.x + (w.y * n.z - w.z * n.y),
                    r.y_a * du.y + normal * n.y + (w.z * n.x - w.x * n.z),
                    r.y_a * du.z + normal * n.z + (w.x * n.y - w.y * n.x)};
-  const Vec3 c{du.y * n.z - du.z * n.y, du.z * n.x - du.x * n.z, du.x * n.y - du.y * n.x};
-  const double ti_n = r.y_c_11 * wi_n + r.y_c_12 * wj_n;
-  const double tj_n = r.y_c_12 * wi_n + r.y_c_22 * wj_n;
+  const Vec3T<R> c{du.y * n.z - du.z * n.y, du.z * n.x - du.x * n.z, du.x * n.y - du.y * n.x};
+  const R ti_n = r.y_c_11 * wi_n + r.y_c_12 * wj_n;
+  const R tj_n = r.y_c_12 * wi_n + r.y_c_22 * wj_n;
   loads.torque_i = {r.y_b_i * c.x - (r.y_c_11 * wi.x + r.y_c_12 * wj.x) + ti_n * n.x,
                     r.y_b_i * c.y - (r.y_c_11 * wi.y + r.y_c_12 * wj.y) + ti_n * n.y,
                     r.y_b_i * c.z - (r.y_c_11 * wi.z + r.y_c_12 * wj.z) + ti_n * n.z};

@@ -1,6 +1,7 @@
 #include "lammps/pair_lubricate_bmpoly.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 #include "atom.h"
@@ -26,12 +27,6 @@ static_assert(sizeof(Triple) == 3 * sizeof(double), "Triple must alias a double[
 // can be read as an array of triples: one load less per access than a[j][k].
 template <class T> T *rows(double **a) { return a ? reinterpret_cast<T *>(a[0]) : nullptr; }
 
-Vec3 vec3(const double *a) { return {a[0], a[1], a[2]}; }
-void add_to(double *a, Vec3 b) {
-  a[0] += b.x;
-  a[1] += b.y;
-  a[2] += b.z;
-}
 }  // namespace
 
 PairLubricateBmpoly::PairLubricateBmpoly(LAMMPS *lmp) : Pair(lmp)
@@ -153,6 +148,12 @@ void PairLubricateBmpoly::init_style()
   // its lists on the same motion (rarely: see candidates_still_valid), from far fewer
   // pairs than the list holds.
   inner_skin_ = 0.1 * neighbor->skin;
+#if defined(RHEO_LUBRICATION_LANES)
+  // Four close pairs at a time where the CPU has AVX2 (same numbers either way; the
+  // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loop, for tests).
+  __builtin_cpu_init();
+  use_avx2_ = __builtin_cpu_supports("avx2") && !std::getenv("RHEO_BMPOLY_NO_AVX2");
+#endif
   candidates_valid_ = false;
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
   type_reach_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
@@ -307,6 +308,134 @@ bool PairLubricateBmpoly::candidates_still_valid(double d2)
   return 2 * std::sqrt(d2) + image_shift < inner_skin_;
 }
 
+namespace {
+// One number per pair: a double, or a Double4 holding four pairs (see
+// lubrication_resistance.h: the lanes give the double version's numbers bit for bit).
+template <class R> struct Lanes;
+template <> struct Lanes<double> {
+  static constexpr int count = 1;
+  template <class G> static double gather(G g) { return g(0); }
+  static double get(double v, int) { return v; }
+  static double sqrt(double v) { return std::sqrt(v); }
+  static bool all_below(double v, double limit) { return v < limit; }
+};
+#if defined(RHEO_LUBRICATION_LANES)
+using rheo::lubrication::Double4;
+template <> struct Lanes<Double4> {
+  static constexpr int count = 4;
+  template <class G> RHEO_LUBRICATION_INLINE static Double4 gather(G g) {
+    return Double4{g(0), g(1), g(2), g(3)};
+  }
+  RHEO_LUBRICATION_INLINE static double get(Double4 v, int lane) { return v[lane]; }
+  RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) {
+    return Double4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+  }
+  RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
+    return v[0] < limit && v[1] < limit && v[2] < limit && v[3] < limit;
+  }
+};
+#endif
+}  // namespace
+
+/* ----------------------------------------------------------------------
+   loads of Lanes<R>::count close pairs with tabulated prefactors, c[0], c[1], ...
+------------------------------------------------------------------------- */
+
+template <class R>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candidate *c)
+{
+  using L = Lanes<R>;
+  using rheo::lubrication::Vec3T;
+  const auto *x = rows<const Triple>(atom->x);
+  const auto *v = rows<const Triple>(atom->v);
+  const auto *omega = rows<const Triple>(atom->omega);
+  auto *f = rows<Triple>(atom->f);
+  auto *torque = rows<Triple>(atom->torque);
+  const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
+#define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
+
+  const Vec3T<R> d{RHEO_LANES(x[q.j].x - x[q.i].x), RHEO_LANES(x[q.j].y - x[q.i].y),
+                   RHEO_LANES(x[q.j].z - x[q.i].z)};    // i to j
+  const R rsq = d.x * d.x + d.y * d.y + d.z * d.z;
+  const R r = L::sqrt(rsq);
+  const rheo::lubrication::PairPrefactorsT<R> p{
+      RHEO_LANES(table[q.k].half_radius_sum), RHEO_LANES(table[q.k].xa_inverse_gap),
+      RHEO_LANES(table[q.k].xa_log),          RHEO_LANES(table[q.k].ya_log),
+      RHEO_LANES(table[q.k].yb_i_log),        RHEO_LANES(table[q.k].yb_j_log),
+      RHEO_LANES(table[q.k].yc11_log),        RHEO_LANES(table[q.k].yc12_log),
+      RHEO_LANES(table[q.k].yc22_log)};
+  const R gap = r - 2.0 * p.half_radius_sum;
+  if (!L::all_below(gap, lub_.h_cut)) {
+    // Within reach by rsq but not by the gap (rounding at the boundary): zero resistance.
+    if (L::count > 1)
+      for (int lane = 0; lane < L::count; lane++) close_pair_loads<double>(c + lane);
+    return;
+  }
+  if (eflag_global)
+    for (int lane = 0; lane < L::count; lane++) {
+      const double g = L::get(gap, lane);
+      if (g < 0) {
+        // A pair split across ranks under newton off is seen by both: half each.
+        const double weight = c[lane].jw >= 0 ? 1.0 : 0.5;
+        pvector[0] -= weight * g;
+        pvector[1] += weight;
+      }
+    }
+
+  const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
+  const R inverse_r = 1.0 / r;
+  const Vec3T<R> n{d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
+  const Vec3T<R> du{RHEO_LANES(v[q.j].x - v[q.i].x), RHEO_LANES(v[q.j].y - v[q.i].y),
+                    RHEO_LANES(v[q.j].z - v[q.i].z)};
+  const Vec3T<R> omega_i{RHEO_LANES(omega[q.i].x), RHEO_LANES(omega[q.i].y),
+                         RHEO_LANES(omega[q.i].z)};
+  const Vec3T<R> omega_j{RHEO_LANES(omega[q.j].x), RHEO_LANES(omega[q.j].y),
+                         RHEO_LANES(omega[q.j].z)};
+#undef RHEO_LANES
+  const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
+
+  // Applied pair after pair, as a loop over the pairs would.
+  for (int lane = 0; lane < L::count; lane++) {
+    const int i = c[lane].i, jw = c[lane].jw;
+    const double fx = L::get(loads.force_i.x, lane), fy = L::get(loads.force_i.y, lane),
+                 fz = L::get(loads.force_i.z, lane);
+    f[i].x += fx;
+    f[i].y += fy;
+    f[i].z += fz;
+    torque[i].x += L::get(loads.torque_i.x, lane);
+    torque[i].y += L::get(loads.torque_i.y, lane);
+    torque[i].z += L::get(loads.torque_i.z, lane);
+    if (jw >= 0) {
+      f[jw].x -= fx;
+      f[jw].y -= fy;
+      f[jw].z -= fz;
+      torque[jw].x += L::get(loads.torque_j.x, lane);
+      torque[jw].y += L::get(loads.torque_j.y, lane);
+      torque[jw].z += L::get(loads.torque_j.z, lane);
+    }
+    if (vflag_either) {
+      // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
+      // Tallied on jw when it receives j's loads (whole pair here), else half on i.
+      const double dx = L::get(d.x, lane), dy = L::get(d.y, lane), dz = L::get(d.z, lane);
+      v_tally_tensor(i, jw >= 0 ? jw : c[lane].j, atom->nlocal, force->newton_pair, -dx * fx,
+                     -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
+                     -0.5 * (dy * fz + dz * fy));
+    }
+  }
+}
+
+#if defined(RHEO_LUBRICATION_LANES)
+// The loads of close[0, 4 m), four pairs at a time; returns 4 m. AVX2 without FMA: the
+// same IEEE operations as the double loop, so the same numbers.
+__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(
+    const Candidate *close, int nclose)
+{
+  int c = 0;
+  for (; c + 3 < nclose; c += 4) close_pair_loads<Double4>(close + c);
+  return c;
+}
+#endif
+
 /* ----------------------------------------------------------------------
    pairwise lubrication on the particles' own relative motion (Ball & Melrose)
 ------------------------------------------------------------------------- */
@@ -314,7 +443,6 @@ bool PairLubricateBmpoly::candidates_still_valid(double d2)
 void PairLubricateBmpoly::compute_pair_terms()
 {
   if (candidates_.empty()) return;
-
   const auto *x = rows<const Triple>(atom->x);
   const auto *v = rows<const Triple>(atom->v);
   const auto *omega = rows<const Triple>(atom->omega);
@@ -326,14 +454,14 @@ void PairLubricateBmpoly::compute_pair_terms()
   const int newton_pair = force->newton_pair;
   const double *reach_sq = type_reach_sq_.data();
   const double *type_radius = type_radius_.data();
-  const rheo::lubrication::PairPrefactors *prefactors = type_prefactors_.data();
   const rheo::lubrication::Settings settings = lub_;
-  const bool tally = vflag_either;
-  const bool count_contacts = eflag_global;
-  rheo::lubrication::PairPrefactors own;    // pairs whose radii are not their types'
 
-  // Each pair on its own: i's quantities are read from memory and its loads added there,
-  // which leaves the registers to the pair's algebra.
+  // Candidates within reach with tabulated prefactors go to close_, evaluated two at a
+  // time below; a pair whose radii are not its types' (changed during a run) is
+  // evaluated here from its own radii.
+  if (close_.size() < candidates_.size()) close_.resize(candidates_.size());
+  Candidate *close = close_.data();
+  int nclose = 0;
   for (const Candidate &c : candidates_) {
     const int i = c.i, j = c.j, jw = c.jw;
     const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
@@ -341,58 +469,55 @@ void PairLubricateBmpoly::compute_pair_terms()
     // (max r_i + max r_j + h_cut)^2 of the type pair: exact for tabulated pairs, an upper
     // bound for the others; most pairs beyond it stop here, before any sqrt.
     if (rsq >= reach_sq[c.k]) continue;
-    const rheo::lubrication::PairPrefactors *p = &prefactors[c.k];
-    double radius_sum;
     if (radius[i] == type_radius[type[i]] && radius[j] == type_radius[type[j]]) {
-      radius_sum = 2 * p->half_radius_sum;
-    } else {
-      radius_sum = radius[i] + radius[j];
-      const double reach = radius_sum + settings.h_cut;
-      if (rsq >= reach * reach) continue;
-      own = rheo::lubrication::pair_prefactors(radius[i], radius[j], settings);
-      p = &own;
+      close[nclose++] = c;
+      continue;
     }
-
+    const double radius_sum = radius[i] + radius[j];
+    const double reach = radius_sum + settings.h_cut;
+    if (rsq >= reach * reach) continue;
+    const auto p = rheo::lubrication::pair_prefactors(radius[i], radius[j], settings);
     const double r = std::sqrt(rsq);
     const double gap = r - radius_sum;
     if (!(gap < settings.h_cut)) continue;    // zero resistance
-    if (count_contacts && gap < 0) {
-      // A pair split across ranks under newton off is seen by both: half each.
+    if (eflag_global && gap < 0) {
       const double weight = jw >= 0 ? 1.0 : 0.5;
       pvector[0] -= weight * gap;
       pvector[1] += weight;
     }
-    const auto resistance = rheo::lubrication::resistance_at_gap(*p, gap, settings);
+    const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, settings);
     const double inverse_r = 1.0 / r;
     const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
     const Vec3 du{v[j].x - v[i].x, v[j].y - v[i].y, v[j].z - v[i].z};
     const auto loads = rheo::lubrication::pair_loads(
         resistance, n,
         {du, {omega[i].x, omega[i].y, omega[i].z}, {omega[j].x, omega[j].y, omega[j].z}});
-
-    f[i].x += loads.force_i.x;
-    f[i].y += loads.force_i.y;
-    f[i].z += loads.force_i.z;
+    const Vec3 fi = loads.force_i;
+    f[i].x += fi.x;
+    f[i].y += fi.y;
+    f[i].z += fi.z;
     torque[i].x += loads.torque_i.x;
     torque[i].y += loads.torque_i.y;
     torque[i].z += loads.torque_i.z;
     if (jw >= 0) {
-      f[jw].x -= loads.force_i.x;
-      f[jw].y -= loads.force_i.y;
-      f[jw].z -= loads.force_i.z;
+      f[jw].x -= fi.x;
+      f[jw].y -= fi.y;
+      f[jw].z -= fi.z;
       torque[jw].x += loads.torque_j.x;
       torque[jw].y += loads.torque_j.y;
       torque[jw].z += loads.torque_j.z;
     }
-    if (tally) {
-      // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
-      // Tallied on jw when it receives j's loads (whole pair here), else half on i.
-      const Vec3 fi = loads.force_i;
+    if (vflag_either)
       v_tally_tensor(i, jw >= 0 ? jw : j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y,
                      -dz * fi.z, -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
                      -0.5 * (dy * fi.z + dz * fi.y));
-    }
   }
+
+  int c = 0;
+#if defined(RHEO_LUBRICATION_LANES)
+  if (use_avx2_) c = close_pair_loads_avx2(close, nclose);
+#endif
+  for (; c < nclose; c++) close_pair_loads<double>(close + c);
 }
 
 /* ----------------------------------------------------------------------

@@ -67,6 +67,7 @@ class PairLubricateBmpoly : public Pair {
     int k;     // type pair index, itype * (ntypes + 1) + jtype
   };
   std::vector<Candidate> candidates_;
+  std::vector<Candidate> close_;    // this step's candidates within reach (scratch)
   std::vector<double> type_candidate_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
   double box_at_gathering_[6] = {};       // domain->h
@@ -80,6 +81,9 @@ class PairLubricateBmpoly : public Pair {
   double max_displacement_sq() const;    // of owned atoms since the gathering
   void allocate();
   void compute_pair_terms();
+  template <class R> void close_pair_loads(const Candidate *c);
+  int close_pair_loads_avx2(const Candidate *close, int nclose);
+  bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
   // Adds the drag; returns the largest squared displacement of an owned atom since the
   // candidates were gathered when asked to measure it (one loop over the atoms).
   template <bool measure_displacement> double compute_drag();

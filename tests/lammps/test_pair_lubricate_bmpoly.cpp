@@ -196,6 +196,20 @@ TEST(PairLubricateBmpoly, CandidatePairsFollowTheBoxDeformation) {
   }
 }
 
+TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
+  // The AVX2 loop (four close pairs at a time) does the double loop's operations in the
+  // same order: bit for bit the same loads, with the granular contacts on too.
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
+  for (const auto& lines : {kLubricationOnly, kGranularFirst}) {
+    const Loads lanes = packing_loads("off", lines);
+    setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
+    const Loads scalar = packing_loads("off", lines);
+    unsetenv("RHEO_BMPOLY_NO_AVX2");
+    ASSERT_GT(max_abs(lanes), 1e-4);
+    EXPECT_EQ(max_difference(lanes, scalar), 0.0);
+  }
+}
+
 TEST(PairLubricateBmpoly, DiluteStressIsEinsteinStressletSum) {
   // 40 spheres of radius 1 in a box of side 40 (phi = 0.0026), placed on a lattice so that
   // no gap is below h_cut: the pair virial is then exactly the stresslet sum,
