@@ -394,29 +394,34 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candida
 #undef RHEO_LANES
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
-  // Applied pair after pair, as a loop over the pairs would.
+  // Applied pair after pair, as a loop over the pairs would, from one store of each
+  // vector (reading a lane of a register one at a time costs a copy each).
+  alignas(32) double out[12][L::count];
+  const R results[12] = {loads.force_i.x,  loads.force_i.y,  loads.force_i.z,  loads.torque_i.x,
+                         loads.torque_i.y, loads.torque_i.z, loads.torque_j.x, loads.torque_j.y,
+                         loads.torque_j.z, d.x,              d.y,              d.z};
+  std::memcpy(out, results, sizeof out);
   for (int lane = 0; lane < L::count; lane++) {
     const int i = c[lane].i, jw = c[lane].jw;
-    const double fx = L::get(loads.force_i.x, lane), fy = L::get(loads.force_i.y, lane),
-                 fz = L::get(loads.force_i.z, lane);
+    const double fx = out[0][lane], fy = out[1][lane], fz = out[2][lane];
     f[i].x += fx;
     f[i].y += fy;
     f[i].z += fz;
-    torque[i].x += L::get(loads.torque_i.x, lane);
-    torque[i].y += L::get(loads.torque_i.y, lane);
-    torque[i].z += L::get(loads.torque_i.z, lane);
+    torque[i].x += out[3][lane];
+    torque[i].y += out[4][lane];
+    torque[i].z += out[5][lane];
     if (jw >= 0) {
       f[jw].x -= fx;
       f[jw].y -= fy;
       f[jw].z -= fz;
-      torque[jw].x += L::get(loads.torque_j.x, lane);
-      torque[jw].y += L::get(loads.torque_j.y, lane);
-      torque[jw].z += L::get(loads.torque_j.z, lane);
+      torque[jw].x += out[6][lane];
+      torque[jw].y += out[7][lane];
+      torque[jw].z += out[8][lane];
     }
     if (vflag_either) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
-      const double dx = L::get(d.x, lane), dy = L::get(d.y, lane), dz = L::get(d.z, lane);
+      const double dx = out[9][lane], dy = out[10][lane], dz = out[11][lane];
       v_tally_tensor(i, jw >= 0 ? jw : c[lane].j, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));
@@ -440,77 +445,82 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(
    pairwise lubrication on the particles' own relative motion (Ball & Melrose)
 ------------------------------------------------------------------------- */
 
-void PairLubricateBmpoly::compute_pair_terms()
+// A pair whose radii are not its types' (changed during a run): evaluated from its own
+// radii. Out of line: it keeps the filter loop below short.
+__attribute__((noinline)) void PairLubricateBmpoly::own_radii_pair_loads(const Candidate &c)
 {
-  if (candidates_.empty()) return;
   const auto *x = rows<const Triple>(atom->x);
   const auto *v = rows<const Triple>(atom->v);
   const auto *omega = rows<const Triple>(atom->omega);
   auto *f = rows<Triple>(atom->f);
   auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
+  const int i = c.i, j = c.j, jw = c.jw;
+  const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
+  const double rsq = dx * dx + dy * dy + dz * dz;
+  const double radius_sum = radius[i] + radius[j];
+  const double reach = radius_sum + lub_.h_cut;
+  if (rsq >= reach * reach) return;
+  const auto p = rheo::lubrication::pair_prefactors(radius[i], radius[j], lub_);
+  const double r = std::sqrt(rsq);
+  const double gap = r - radius_sum;
+  if (!(gap < lub_.h_cut)) return;    // zero resistance
+  if (eflag_global && gap < 0) {
+    const double weight = jw >= 0 ? 1.0 : 0.5;
+    pvector[0] -= weight * gap;
+    pvector[1] += weight;
+  }
+  const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
+  const double inverse_r = 1.0 / r;
+  const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
+  const Vec3 du{v[j].x - v[i].x, v[j].y - v[i].y, v[j].z - v[i].z};
+  const auto loads = rheo::lubrication::pair_loads(
+      resistance, n,
+      {du, {omega[i].x, omega[i].y, omega[i].z}, {omega[j].x, omega[j].y, omega[j].z}});
+  const Vec3 fi = loads.force_i;
+  f[i].x += fi.x;
+  f[i].y += fi.y;
+  f[i].z += fi.z;
+  torque[i].x += loads.torque_i.x;
+  torque[i].y += loads.torque_i.y;
+  torque[i].z += loads.torque_i.z;
+  if (jw >= 0) {
+    f[jw].x -= fi.x;
+    f[jw].y -= fi.y;
+    f[jw].z -= fi.z;
+    torque[jw].x += loads.torque_j.x;
+    torque[jw].y += loads.torque_j.y;
+    torque[jw].z += loads.torque_j.z;
+  }
+  if (vflag_either)
+    v_tally_tensor(i, jw >= 0 ? jw : j, atom->nlocal, force->newton_pair, -dx * fi.x,
+                   -dy * fi.y, -dz * fi.z, -0.5 * (dx * fi.y + dy * fi.x),
+                   -0.5 * (dx * fi.z + dz * fi.x), -0.5 * (dy * fi.z + dz * fi.y));
+}
+
+void PairLubricateBmpoly::compute_pair_terms()
+{
+  if (candidates_.empty()) return;
+  const auto *x = rows<const Triple>(atom->x);
+  const double *radius = atom->radius;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double *reach_sq = type_reach_sq_.data();
   const double *type_radius = type_radius_.data();
-  const rheo::lubrication::Settings settings = lub_;
 
-  // Candidates within reach with tabulated prefactors go to close_, evaluated two at a
-  // time below; a pair whose radii are not its types' (changed during a run) is
-  // evaluated here from its own radii.
+  // Candidates within reach, (max r_i + max r_j + h_cut)^2 of the type pair (exact for
+  // tabulated pairs, an upper bound for the others), go to close_ when their radii are
+  // their types' (tabulated prefactors), evaluated four at a time below.
   if (close_.size() < candidates_.size()) close_.resize(candidates_.size());
   Candidate *close = close_.data();
   int nclose = 0;
   for (const Candidate &c : candidates_) {
-    const int i = c.i, j = c.j, jw = c.jw;
-    const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    // (max r_i + max r_j + h_cut)^2 of the type pair: exact for tabulated pairs, an upper
-    // bound for the others; most pairs beyond it stop here, before any sqrt.
-    if (rsq >= reach_sq[c.k]) continue;
-    if (radius[i] == type_radius[type[i]] && radius[j] == type_radius[type[j]]) {
+    const Triple &xi = x[c.i], &xj = x[c.j];
+    const double dx = xj.x - xi.x, dy = xj.y - xi.y, dz = xj.z - xi.z;
+    if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
+    if (radius[c.i] == type_radius[type[c.i]] && radius[c.j] == type_radius[type[c.j]])
       close[nclose++] = c;
-      continue;
-    }
-    const double radius_sum = radius[i] + radius[j];
-    const double reach = radius_sum + settings.h_cut;
-    if (rsq >= reach * reach) continue;
-    const auto p = rheo::lubrication::pair_prefactors(radius[i], radius[j], settings);
-    const double r = std::sqrt(rsq);
-    const double gap = r - radius_sum;
-    if (!(gap < settings.h_cut)) continue;    // zero resistance
-    if (eflag_global && gap < 0) {
-      const double weight = jw >= 0 ? 1.0 : 0.5;
-      pvector[0] -= weight * gap;
-      pvector[1] += weight;
-    }
-    const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, settings);
-    const double inverse_r = 1.0 / r;
-    const Vec3 n{dx * inverse_r, dy * inverse_r, dz * inverse_r};
-    const Vec3 du{v[j].x - v[i].x, v[j].y - v[i].y, v[j].z - v[i].z};
-    const auto loads = rheo::lubrication::pair_loads(
-        resistance, n,
-        {du, {omega[i].x, omega[i].y, omega[i].z}, {omega[j].x, omega[j].y, omega[j].z}});
-    const Vec3 fi = loads.force_i;
-    f[i].x += fi.x;
-    f[i].y += fi.y;
-    f[i].z += fi.z;
-    torque[i].x += loads.torque_i.x;
-    torque[i].y += loads.torque_i.y;
-    torque[i].z += loads.torque_i.z;
-    if (jw >= 0) {
-      f[jw].x -= fi.x;
-      f[jw].y -= fi.y;
-      f[jw].z -= fi.z;
-      torque[jw].x += loads.torque_j.x;
-      torque[jw].y += loads.torque_j.y;
-      torque[jw].z += loads.torque_j.z;
-    }
-    if (vflag_either)
-      v_tally_tensor(i, jw >= 0 ? jw : j, nlocal, newton_pair, -dx * fi.x, -dy * fi.y,
-                     -dz * fi.z, -0.5 * (dx * fi.y + dy * fi.x), -0.5 * (dx * fi.z + dz * fi.x),
-                     -0.5 * (dy * fi.z + dz * fi.y));
+    else
+      own_radii_pair_loads(c);
   }
 
   int c = 0;

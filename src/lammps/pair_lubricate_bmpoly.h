@@ -83,6 +83,7 @@ class PairLubricateBmpoly : public Pair {
   void compute_pair_terms();
   template <class R> void close_pair_loads(const Candidate *c);
   int close_pair_loads_avx2(const Candidate *close, int nclose);
+  void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
   // Adds the drag; returns the largest squared displacement of an owned atom since the
   // candidates were gathered when asked to measure it (one loop over the atoms).
