@@ -276,13 +276,15 @@ RHEO_LUBRICATION_INLINE PairLoadsT<R> pair_loads(const PairResistanceT<R>& r, Ve
 
 // One-body Stokes drag against the imposed flow: F = -6 pi eta a (u - u_inf),
 // T = -8 pi eta a^3 (omega - omega_inf).
-struct DragLoads {
-  Vec3 force;
-  Vec3 torque;
+template <class R> struct DragLoadsT {
+  Vec3T<R> force;
+  Vec3T<R> torque;
 };
+using DragLoads = DragLoadsT<double>;
 
-RHEO_LUBRICATION_INLINE DragLoads stokes_drag(double a, double viscosity, Vec3 velocity_minus_flow,
-                             Vec3 omega_minus_flow) {
+template <class R>
+RHEO_LUBRICATION_INLINE DragLoadsT<R> stokes_drag(R a, double viscosity, Vec3T<R> velocity_minus_flow,
+                                                  Vec3T<R> omega_minus_flow) {
   constexpr double pi = 3.14159265358979323846;
   return {-(6 * pi * viscosity * a) * velocity_minus_flow,
           -(8 * pi * viscosity * a * a * a) * omega_minus_flow};

@@ -334,6 +334,37 @@ template <> struct Lanes<Double4> {
     return v[0] < limit && v[1] < limit && v[2] < limit && v[3] < limit;
   }
 };
+
+// Four consecutive atoms' triples (12 doubles) as x, y and z lanes, and back: the drag
+// loop reads and writes whole rows instead of gathering lane by lane.
+#if defined(__clang__)
+#define RHEO_SHUFFLE(a, b, i, j, k, l) __builtin_shufflevector(a, b, i, j, k, l)
+#else
+typedef long long Index4 __attribute__((vector_size(32)));
+#define RHEO_SHUFFLE(a, b, i, j, k, l) __builtin_shuffle(a, b, Index4{i, j, k, l})
+#endif
+RHEO_LUBRICATION_INLINE void load_rows4(const double *p, Double4 &x, Double4 &y, Double4 &z) {
+  Double4 a, b, c;    // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+  std::memcpy(&a, p, sizeof a);
+  std::memcpy(&b, p + 4, sizeof b);
+  std::memcpy(&c, p + 8, sizeof c);
+  x = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 0, 3, 6, 0), c, 0, 1, 2, 5);
+  y = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
+  z = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
+}
+RHEO_LUBRICATION_INLINE void add_to_rows4(double *p, Double4 x, Double4 y, Double4 z) {
+  Double4 a, b, c;
+  std::memcpy(&a, p, sizeof a);
+  std::memcpy(&b, p + 4, sizeof b);
+  std::memcpy(&c, p + 8, sizeof c);
+  a += RHEO_SHUFFLE(RHEO_SHUFFLE(x, y, 0, 4, 1, 1), z, 0, 1, 4, 2);
+  b += RHEO_SHUFFLE(RHEO_SHUFFLE(y, z, 1, 5, 1, 2), x, 0, 1, 6, 3);
+  c += RHEO_SHUFFLE(RHEO_SHUFFLE(z, x, 2, 7, 2, 3), y, 0, 1, 7, 3);
+  std::memcpy(p, &a, sizeof a);
+  std::memcpy(p + 4, &b, sizeof b);
+  std::memcpy(p + 8, &c, sizeof c);
+}
+#undef RHEO_SHUFFLE
 #endif
 }  // namespace
 
@@ -535,54 +566,133 @@ void PairLubricateBmpoly::compute_pair_terms()
    and its stresslet -(20/3) pi eta a^3 E_inf in the virial
 ------------------------------------------------------------------------- */
 
-template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
+// Drag on L::count consecutive atoms from i0; with measure_displacement, the largest
+// squared displacement since the gathering goes into d2.
+template <class R, bool measure_displacement>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragFlow &flow,
+                                                            double &d2)
 {
+  using L = Lanes<R>;
+  using rheo::lubrication::Vec3T;
   const auto *x = rows<const Triple>(atom->x);
   const auto *v = rows<const Triple>(atom->v);
   const auto *omega = rows<const Triple>(atom->omega);
   auto *f = rows<Triple>(atom->f);
   auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
-  const int nlocal = atom->nlocal;
+  const auto *x0 = reinterpret_cast<const Triple *>(x_at_gathering_.data());
+  const auto &g = flow.gradient;
+#define RHEO_LANES(expr) L::gather([&](int lane) { const int a = i0 + lane; return (expr); })
+  const R dx = RHEO_LANES(x[a].x - flow.lo.x), dy = RHEO_LANES(x[a].y - flow.lo.y),
+          dz = RHEO_LANES(x[a].z - flow.lo.z);
+  const Vec3T<R> u_inf{flow.u_lo.x + (g[0][0] * dx + g[0][1] * dy + g[0][2] * dz),
+                       flow.u_lo.y + (g[1][1] * dy + g[1][2] * dz), flow.u_lo.z + g[2][2] * dz};
+  const Vec3T<R> v_i{RHEO_LANES(v[a].x), RHEO_LANES(v[a].y), RHEO_LANES(v[a].z)};
+  const Vec3T<R> w_rel{RHEO_LANES(omega[a].x - flow.omega_inf.x),
+                       RHEO_LANES(omega[a].y - flow.omega_inf.y),
+                       RHEO_LANES(omega[a].z - flow.omega_inf.z)};
+  const auto drag =
+      rheo::lubrication::stokes_drag(RHEO_LANES(radius[a]), lub_.viscosity, v_i - u_inf, w_rel);
+  R r2{};
+  if (measure_displacement) {
+    const R ex = RHEO_LANES(x[a].x - x0[a].x), ey = RHEO_LANES(x[a].y - x0[a].y),
+            ez = RHEO_LANES(x[a].z - x0[a].z);
+    r2 = ex * ex + ey * ey + ez * ez;
+  }
+#undef RHEO_LANES
+  alignas(32) double out[7][L::count];
+  const R results[7] = {drag.force.x,  drag.force.y,  drag.force.z, drag.torque.x,
+                        drag.torque.y, drag.torque.z, r2};
+  std::memcpy(out, results, sizeof out);
+  for (int lane = 0; lane < L::count; lane++) {
+    const int i = i0 + lane;
+    f[i].x += out[0][lane];
+    f[i].y += out[1][lane];
+    f[i].z += out[2][lane];
+    torque[i].x += out[3][lane];
+    torque[i].y += out[4][lane];
+    torque[i].z += out[5][lane];
+    if (measure_displacement) d2 = out[6][lane] > d2 ? out[6][lane] : d2;
+  }
+}
 
-  const auto flow = rheo::lubrication::ImposedFlow::from_box(
+#if defined(RHEO_LUBRICATION_LANES)
+// Atoms [0, 4 m) four at a time (AVX2, no FMA: the double loop's numbers); returns 4 m.
+template <bool measure_displacement>
+__attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlow &flow,
+                                                                   double &d2)
+{
+  using rheo::lubrication::Vec3T;
+  const double *x = rows<const double>(atom->x);
+  const double *v = rows<const double>(atom->v);
+  const double *omega = rows<const double>(atom->omega);
+  double *f = rows<double>(atom->f);
+  double *torque = rows<double>(atom->torque);
+  const double *radius = atom->radius;
+  const double *x0 = x_at_gathering_.data();
+  const auto &g = flow.gradient;
+  Double4 r2_max{};
+  int i = 0;
+  for (; i + 3 < atom->nlocal; i += 4) {
+    // The operations of drag_atoms<double>, lane by lane.
+    Double4 px, py, pz, vx, vy, vz, wx, wy, wz;
+    load_rows4(x + 3 * i, px, py, pz);
+    load_rows4(v + 3 * i, vx, vy, vz);
+    load_rows4(omega + 3 * i, wx, wy, wz);
+    Double4 a;
+    std::memcpy(&a, radius + i, sizeof a);
+    const Double4 dx = px - flow.lo.x, dy = py - flow.lo.y, dz = pz - flow.lo.z;
+    const Vec3T<Double4> u_inf{flow.u_lo.x + (g[0][0] * dx + g[0][1] * dy + g[0][2] * dz),
+                               flow.u_lo.y + (g[1][1] * dy + g[1][2] * dz),
+                               flow.u_lo.z + g[2][2] * dz};
+    const Vec3T<Double4> w_rel{wx - flow.omega_inf.x, wy - flow.omega_inf.y,
+                               wz - flow.omega_inf.z};
+    const auto drag = rheo::lubrication::stokes_drag(
+        a, lub_.viscosity, Vec3T<Double4>{vx, vy, vz} - u_inf, w_rel);
+    add_to_rows4(f + 3 * i, drag.force.x, drag.force.y, drag.force.z);
+    add_to_rows4(torque + 3 * i, drag.torque.x, drag.torque.y, drag.torque.z);
+    if (measure_displacement) {
+      Double4 qx, qy, qz;
+      load_rows4(x0 + 3 * i, qx, qy, qz);
+      const Double4 ex = px - qx, ey = py - qy, ez = pz - qz;
+      const Double4 r2 = ex * ex + ey * ey + ez * ez;
+      r2_max = r2 > r2_max ? r2 : r2_max;
+    }
+  }
+  if (measure_displacement)
+    for (int lane = 0; lane < 4; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
+  return i;
+}
+#endif
+
+template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
+{
+  const int nlocal = atom->nlocal;
+  const auto imposed = rheo::lubrication::ImposedFlow::from_box(
       domain->h_inv, domain->h_rate, domain->h_ratelo, domain->boxlo);
-  const Vec3 omega_inf = flow.angular_velocity();
-  double strain_rate[6];
-  flow.strain_rate(strain_rate);
   // u_inf = u_lo + Gamma (x - x_lo) as in ImposedFlow::velocity_at, without the zero
   // lower triangle of Gamma (LAMMPS's box matrix is upper triangular): same numbers.
-  const auto &g = flow.gradient;
-  const Vec3 lo = flow.origin, u_lo = flow.origin_velocity;
+  DragFlow flow;
+  std::memcpy(flow.gradient, imposed.gradient, sizeof flow.gradient);
+  flow.lo = imposed.origin;
+  flow.u_lo = imposed.origin_velocity;
+  flow.omega_inf = imposed.angular_velocity();
+  double strain_rate[6];
+  imposed.strain_rate(strain_rate);
 
-  const Triple *x0 = measure_displacement ? reinterpret_cast<const Triple *>(x_at_gathering_.data()) : nullptr;
   if (measure_displacement && 3 * nlocal != static_cast<int>(x_at_gathering_.size())) {
     compute_drag<false>();
     return HUGE_VAL;    // atoms changed: gather again
   }
   double d2 = 0;
-
-  for (int i = 0; i < nlocal; i++) {
-    const double dx = x[i].x - lo.x, dy = x[i].y - lo.y, dz = x[i].z - lo.z;
-    const Vec3 u_inf{u_lo.x + (g[0][0] * dx + g[0][1] * dy + g[0][2] * dz),
-                     u_lo.y + (g[1][1] * dy + g[1][2] * dz), u_lo.z + g[2][2] * dz};
-    const auto drag = rheo::lubrication::stokes_drag(
-        radius[i], lub_.viscosity, Vec3{v[i].x, v[i].y, v[i].z} - u_inf,
-        Vec3{omega[i].x - omega_inf.x, omega[i].y - omega_inf.y, omega[i].z - omega_inf.z});
-    f[i].x += drag.force.x;
-    f[i].y += drag.force.y;
-    f[i].z += drag.force.z;
-    torque[i].x += drag.torque.x;
-    torque[i].y += drag.torque.y;
-    torque[i].z += drag.torque.z;
-    if (measure_displacement) {
-      const double ex = x[i].x - x0[i].x, ey = x[i].y - x0[i].y, ez = x[i].z - x0[i].z;
-      const double r2 = ex * ex + ey * ey + ez * ez;
-      d2 = r2 > d2 ? r2 : d2;
-    }
-  }
+  int i = 0;
+#if defined(RHEO_LUBRICATION_LANES)
+  if (use_avx2_) i = drag_avx2<measure_displacement>(flow, d2);
+#endif
+  for (; i < nlocal; i++) drag_atoms<double, measure_displacement>(i, flow, d2);
 
   if (vflag_either) {
+    const double *radius = atom->radius;
     for (int i = 0; i < nlocal; i++) {
       const double s = -rheo::lubrication::stresslet_coefficient(radius[i], lub_.viscosity);
       if (vflag_global)

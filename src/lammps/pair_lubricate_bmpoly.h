@@ -88,6 +88,13 @@ class PairLubricateBmpoly : public Pair {
   // Adds the drag; returns the largest squared displacement of an owned atom since the
   // candidates were gathered when asked to measure it (one loop over the atoms).
   template <bool measure_displacement> double compute_drag();
+  struct DragFlow {    // the imposed flow of this step
+    double gradient[3][3];
+    rheo::lubrication::Vec3 lo, u_lo, omega_inf;
+  };
+  template <class R, bool measure_displacement>
+  void drag_atoms(int i0, const DragFlow &flow, double &d2);
+  template <bool measure_displacement> int drag_avx2(const DragFlow &flow, double &d2);
 };
 
 }    // namespace LAMMPS_NS
