@@ -222,16 +222,21 @@ void check_compatible(sqlite::Connection& db) {
 
 void migrate(sqlite::Connection& db) {
   check_compatible(db);
+  // Up to date (every open after the first): no write transaction at all. Opening a
+  // database is on the path of every point (orchestrator, merge), and taking the write
+  // lock once per migration cost more than the rest of the open.
+  if (pragma_int(db, "user_version") >= latest_schema_version()) return;
+  // The pending migrations in one transaction: a new file is created in one commit.
+  sqlite::Transaction transaction(db);
+  // Re-check under the write lock: another process may have migrated meanwhile.
+  check_compatible(db);
   for (const Migration& migration : schema_migrations()) {
-    // Re-check under the write lock: another process may have migrated meanwhile.
-    sqlite::Transaction transaction(db);
-    check_compatible(db);
     if (pragma_int(db, "user_version") >= migration.version) continue;
     db.exec(migration.sql);
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
     db.exec("PRAGMA user_version = " + std::to_string(migration.version));
-    transaction.commit();
   }
+  transaction.commit();
 }
 
 }  // namespace rheo
