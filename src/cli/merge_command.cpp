@@ -19,8 +19,9 @@ int merge_command(const MergeArgs& args) {
     return 0;
   }
   MergeCounts total;
+  TaskStoreMerger merger(args.db_path);
   for (const auto& file : files) {
-    const MergeCounts c = merge_task_store(args.db_path, file);
+    const MergeCounts c = merger.merge(file);
     fmt::print("merge: {}: {} done and {} failed runs copied, {} merged before, {} of points "
                "done already, {} still running\n",
                file, c.done_copied, c.failed_copied, c.already_merged, c.skipped_done,

@@ -46,13 +46,22 @@ constexpr const char* kOrigin =
 
 }  // namespace
 
-MergeCounts merge_task_store(const std::string& main_db, const std::string& task_db) {
+TaskStoreMerger::TaskStoreMerger(const std::string& main_db) {
   { ResultsStore::open(main_db); }  // creates and migrates; validates the file
-  { ResultsStore::open_read_only(task_db); }  // a rheo-campaign database of a known version
+  db_ = std::make_unique<sqlite::Connection>(main_db, SQLITE_OPEN_READWRITE);
+  sqlite3_busy_timeout(db_->handle(), 30000);
+  db_->exec("PRAGMA foreign_keys = ON");
+}
 
-  sqlite::Connection db(main_db, SQLITE_OPEN_READWRITE);
-  sqlite3_busy_timeout(db.handle(), 30000);
-  db.exec("PRAGMA foreign_keys = ON");
+TaskStoreMerger::~TaskStoreMerger() = default;
+
+MergeCounts merge_task_store(const std::string& main_db, const std::string& task_db) {
+  return TaskStoreMerger(main_db).merge(task_db);
+}
+
+MergeCounts TaskStoreMerger::merge(const std::string& task_db) {
+  { ResultsStore::open_read_only(task_db); }  // a rheo-campaign database of a known version
+  sqlite::Connection& db = *db_;
   {
     auto attach = db.prepare("ATTACH DATABASE ? AS task");
     attach.bind(1, task_db);  // only read below

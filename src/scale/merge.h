@@ -1,9 +1,14 @@
 #pragma once
 // `rheo-campaign merge`: task databases into the main database (docs/scaling.md).
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace rheo {
+
+namespace sqlite {
+class Connection;
+}
 
 struct MergeCounts {
   std::int64_t done_copied = 0;     // done runs added to the main database
@@ -19,5 +24,19 @@ struct MergeCounts {
 // time); a point done in main gets no second done run, and no failed run after its done
 // one. The task file is only read.
 MergeCounts merge_task_store(const std::string& main_db, const std::string& task_db);
+
+// The same for many task files: the main database is opened (and migrated) once, not once
+// per file (`merge` of an array of hundreds of tasks).
+class TaskStoreMerger {
+ public:
+  explicit TaskStoreMerger(const std::string& main_db);
+  ~TaskStoreMerger();
+  TaskStoreMerger(const TaskStoreMerger&) = delete;
+  TaskStoreMerger& operator=(const TaskStoreMerger&) = delete;
+  MergeCounts merge(const std::string& task_db);
+
+ private:
+  std::unique_ptr<sqlite::Connection> db_;
+};
 
 }  // namespace rheo
