@@ -12,6 +12,7 @@
 
 #include "build_info.h"
 #include "render/input_renderer.h"
+#include "run/file_text.h"
 #include "run/log_parser.h"
 #include "run/progress_reader.h"
 #include "run/restart_resume.h"
@@ -45,17 +46,10 @@ struct ActiveWorker {
   LogProgress progress;  // of dir/run.log
 };
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Why a worker failed, in the words of LAMMPS when it left any.
 std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
   for (const char* log : {kRunLogFile, kCreateLogFile}) {
-    const auto parsed = parse_lammps_log(read_file(dir / log));
+    const auto parsed = parse_lammps_log(read_file_text(dir / log));
     if (parsed.error) {
       std::string text = fmt::format("{} ({})", parsed.error->text, log);
       if (!parsed.error->last_command.empty())
@@ -63,7 +57,7 @@ std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
       return text;
     }
   }
-  std::string tail = read_file(dir / "worker.out");
+  std::string tail = read_file_text(dir / "worker.out");
   if (tail.size() > 2000) tail = tail.substr(tail.size() - 2000);
   while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' ')) tail.pop_back();
   if (!exit.exited_normally || exit.exit_code != 0) {
@@ -91,7 +85,11 @@ std::string work_root_for(const std::string& db_path) {
 CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spec_json,
                                 const CampaignRunOptions& options) {
   CampaignRunSummary summary;
-  ResultsStore store = ResultsStore::open(options.db_path);
+  // A task database's live copy is private and published by snapshots (below): it needs
+  // no journal on disk or syncs of its own.
+  ResultsStore store = options.publish_path.empty()
+                           ? ResultsStore::open(options.db_path)
+                           : ResultsStore::open_private_copy(options.db_path);
 
   std::vector<PointRecord> records;
   for (const auto& point : spec.points())
@@ -147,7 +145,7 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
   auto finish = [&](ActiveWorker& w, const WorkerExit& exit) {
     const double wall =
         std::chrono::duration<double>(Clock::now() - w.started).count();
-    const auto run_log = parse_lammps_log(read_file(w.dir / kRunLogFile));
+    const auto run_log = parse_lammps_log(read_file_text(w.dir / kRunLogFile));
     const bool complete = exit.exited_normally && exit.exit_code == 0 &&
                           !run_log.blocks.empty() && run_log.blocks.back().complete() &&
                           !run_log.error;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "run/file_text.h"
 #include "run/log_parser.h"
 
 namespace fs = std::filesystem;
@@ -14,18 +15,11 @@ namespace fs = std::filesystem;
 namespace rheo {
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Largest Step of any thermo row in the log.
 std::optional<std::int64_t> last_logged_step(const fs::path& log) {
   std::error_code ec;
   if (!fs::exists(log, ec)) return std::nullopt;
-  const auto parsed = parse_lammps_log(read_text(log));
+  const auto parsed = parse_lammps_log(read_file_text(log));
   std::optional<std::int64_t> last;
   for (const auto& block : parsed.blocks) {
     const auto step = block.column_index("Step");
@@ -130,7 +124,7 @@ void remove_restart_files(const fs::path& dir) {
 }
 
 StressSeries joined_stress_series(const fs::path& dir, double timestep) {
-  return joined_stress_series(dir, timestep, parse_lammps_log(read_text(dir / "run.log")));
+  return joined_stress_series(dir, timestep, parse_lammps_log(read_file_text(dir / "run.log")));
 }
 
 StressSeries joined_stress_series(const fs::path& dir, double timestep,
@@ -138,7 +132,7 @@ StressSeries joined_stress_series(const fs::path& dir, double timestep,
   const auto parts = run_log_parts(dir);
   if (parts.empty()) return stress_series_from_log(run_log);
   std::vector<std::vector<StressSample>> pieces;
-  for (const auto& part : parts) pieces.push_back(absolute_samples(parse_lammps_log(read_text(part))));
+  for (const auto& part : parts) pieces.push_back(absolute_samples(parse_lammps_log(read_file_text(part))));
   pieces.push_back(absolute_samples(run_log));
   std::vector<StressSample> joined;
   for (std::size_t k = 0; k < pieces.size(); ++k) {

@@ -107,17 +107,28 @@ ResultsStore::ResultsStore(ResultsStore&&) noexcept = default;
 ResultsStore& ResultsStore::operator=(ResultsStore&&) noexcept = default;
 ResultsStore::~ResultsStore() = default;
 
-ResultsStore ResultsStore::open(const std::string& path) {
+ResultsStore ResultsStore::open(const std::string& path) { return open_writable(path, false); }
+
+ResultsStore ResultsStore::open_private_copy(const std::string& path) {
+  return open_writable(path, true);
+}
+
+ResultsStore ResultsStore::open_writable(const std::string& path, bool private_copy) {
   check_writable_db_path(path);
   try {
     auto impl = std::make_unique<Impl>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, false);
     sqlite::Connection& db = impl->db;
     sqlite3_busy_timeout(db.handle(), kBusyTimeoutMs);
     check_compatible(db);  // before anything writes to a file that may not be ours
-    // WAL: readers (status, query) never block the orchestrator. NORMAL sync in WAL mode
-    // survives a killed process; only a power loss can drop the last commits.
-    db.prepare("PRAGMA journal_mode = WAL").run();
-    db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+    if (private_copy) {
+      db.prepare("PRAGMA journal_mode = MEMORY").run();
+      db.exec("PRAGMA synchronous = OFF; PRAGMA foreign_keys = ON");
+    } else {
+      // WAL: readers (status, query) never block the orchestrator. NORMAL sync in WAL
+      // mode survives a killed process; only a power loss can drop the last commits.
+      db.prepare("PRAGMA journal_mode = WAL").run();
+      db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+    }
     migrate(db);
     return ResultsStore(std::move(impl));
   } catch (const IncompatibleDatabase& e) {

@@ -68,6 +68,10 @@ class ResultsStore {
   static ResultsStore open(const std::string& path);
   // The file must exist; nothing is created or migrated; write calls throw logic_error.
   static ResultsStore open_read_only(const std::string& path);
+  // `open` for a private working copy that is never read again after a crash (a task's
+  // live database, published by snapshots, docs/scaling.md): rollback journal in memory,
+  // no syncs, so commits and the close cost no checkpoint or fsync.
+  static ResultsStore open_private_copy(const std::string& path);
 
   ResultsStore(ResultsStore&&) noexcept;
   ResultsStore& operator=(ResultsStore&&) noexcept;
@@ -123,6 +127,7 @@ class ResultsStore {
  private:
   struct Impl;
   explicit ResultsStore(std::unique_ptr<Impl> impl);
+  static ResultsStore open_writable(const std::string& path, bool private_copy);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,0 +1,22 @@
+#include "run/file_text.h"
+
+#include <cstdio>
+
+namespace rheo {
+
+std::string read_file_text(const std::filesystem::path& path) {
+  std::string text;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) return text;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) text.reserve(size + 1);
+  char buffer[1 << 16];
+  std::size_t n;
+  // Until end of file, not just `size`: a log may still grow while it is read.
+  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) text.append(buffer, n);
+  std::fclose(file);
+  return text;
+}
+
+}  // namespace rheo
