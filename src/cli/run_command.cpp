@@ -1,5 +1,6 @@
 // `rheo-campaign run SPEC [--db PATH] [--jobs N] [--ranks-per-point P] [--task i --of T]`
 #include <fmt/format.h>
+#include <malloc.h>
 #include <sched.h>
 #include <sys/resource.h>
 
@@ -21,6 +22,12 @@
 namespace rheo::cli {
 
 int run_command(const RunArgs& args) {
+  // The orchestrator frees and allocates the same few MB per point (logs, samples,
+  // SQLite's page cache); glibc would hand freed memory back to the kernel and fault it
+  // in again, a page fault per 4 KB (measured ~35 us each on the benchmark machine, 90 a
+  // point). Keep it: the orchestrator is small and lives as long as its campaign.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
   // Everything is validated before the database is opened: bad input stores nothing.
   const CampaignSpec spec = load_campaign_spec(args.spec_path);
   check_writable_db_path(args.db_path);
