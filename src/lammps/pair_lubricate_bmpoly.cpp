@@ -156,13 +156,13 @@ void PairLubricateBmpoly::init_style()
 #endif
   candidates_valid_ = false;
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
-  type_reach_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
+  type_reach_sq_.assign(2 * (ntypes + 1) * (ntypes + 1), 0.0);    // twice: see gather
   type_candidate_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
   for (int ti = 1; ti <= ntypes; ti++)
     for (int tj = 1; tj <= ntypes; tj++) {
       const int k = ti * (ntypes + 1) + tj;
       const double reach = max_radius_[ti] + max_radius_[tj] + lub_.h_cut;
-      type_reach_sq_[k] = reach * reach;
+      type_reach_sq_[k] = type_reach_sq_[k + (ntypes + 1) * (ntypes + 1)] = reach * reach;
       type_candidate_sq_[k] = (reach + inner_skin_) * (reach + inner_skin_);
       if (type_radius_[ti] > 0 && type_radius_[tj] > 0)
         type_prefactors_[k] =
@@ -206,7 +206,16 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
   else if (reuse)
     displacement_sq = max_displacement_sq();
   if (pair_terms_on_) {
-    if (!reuse || !candidates_still_valid(displacement_sq)) gather_candidates();
+    // Radii are compared bit for bit with those at the gathering (owned and ghost atoms:
+    // each candidate's tabulation was decided then); a local decision, after the
+    // collective check.
+    bool valid = reuse && candidates_still_valid(displacement_sq);
+    if (valid) {
+      const int nall = atom->nlocal + atom->nghost;
+      valid = static_cast<int>(radius_at_gathering_.size()) == nall &&
+          std::memcmp(atom->radius, radius_at_gathering_.data(), nall * sizeof(double)) == 0;
+    }
+    if (!valid) gather_candidates();
     compute_pair_terms();
   }
 }
@@ -218,6 +227,7 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
 void PairLubricateBmpoly::gather_candidates()
 {
   const auto *x = rows<const Triple>(atom->x);
+  const double *radius = atom->radius;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -251,12 +261,16 @@ void PairLubricateBmpoly::gather_candidates()
           jw = owner->second;
         }
       }
-      candidates_.push_back({i, j, jw, k});
+      // Tabulated prefactors when both radii are their types' (else k + ntypes_sq:
+      // evaluated from their own radii).
+      const bool tabulated = radius[i] == type_radius_[type[i]] && radius[j] == type_radius_[type[j]];
+      candidates_.push_back({i, j, jw, tabulated ? k : k + stride * stride});
     }
   }
 
   const double *x_flat = rows<const double>(atom->x);
   x_at_gathering_.assign(x_flat, x_flat + 3 * nlocal);
+  radius_at_gathering_.assign(radius, radius + nlocal + atom->nghost);
   std::memcpy(box_at_gathering_, domain->h, sizeof box_at_gathering_);
   // Images are at most ceil(cutghost / box length) boxes away (cutghost is in box
   // fractions for triclinic boxes).
@@ -533,22 +547,20 @@ void PairLubricateBmpoly::compute_pair_terms()
 {
   if (candidates_.empty()) return;
   const auto *x = rows<const Triple>(atom->x);
-  const double *radius = atom->radius;
-  const int *type = atom->type;
   const double *reach_sq = type_reach_sq_.data();
-  const double *type_radius = type_radius_.data();
 
   // Candidates within reach, (max r_i + max r_j + h_cut)^2 of the type pair (exact for
-  // tabulated pairs, an upper bound for the others), go to close_ when their radii are
-  // their types' (tabulated prefactors), evaluated four at a time below.
+  // tabulated pairs, an upper bound for the others), go to close_ when their prefactors
+  // are tabulated (k < ntypes_sq), evaluated four at a time below.
   if (close_.size() < candidates_.size()) close_.resize(candidates_.size());
   Candidate *close = close_.data();
   int nclose = 0;
+  const int ntypes_sq = (atom->ntypes + 1) * (atom->ntypes + 1);
   for (const Candidate &c : candidates_) {
     const Triple &xi = x[c.i], &xj = x[c.j];
     const double dx = xj.x - xi.x, dy = xj.y - xi.y, dz = xj.z - xi.z;
     if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
-    if (radius[c.i] == type_radius[type[c.i]] && radius[c.j] == type_radius[type[c.j]])
+    if (c.k < ntypes_sq)
       close[nclose++] = c;
     else
       own_radii_pair_loads(c);

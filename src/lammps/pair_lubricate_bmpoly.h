@@ -64,12 +64,14 @@ class PairLubricateBmpoly : public Pair {
     int i;     // owned atom
     int j;     // partner: owned or ghost index, whose position and velocities are used
     int jw;    // atom receiving j's loads here (j, its owner, or -1: only i's loads)
-    int k;     // type pair index, itype * (ntypes + 1) + jtype
+    int k;     // type pair index, itype * (ntypes + 1) + jtype, + (ntypes + 1)^2 when
+               // the radii were not their types' at the gathering (own prefactors)
   };
   std::vector<Candidate> candidates_;
   std::vector<Candidate> close_;    // this step's candidates within reach (scratch)
   std::vector<double> type_candidate_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
+  std::vector<double> radius_at_gathering_;    // owned and ghost atoms' radii
   double box_at_gathering_[6] = {};       // domain->h
   int image_reach_[3] = {};               // periodic images a ghost can be away, per axis
   double inner_skin_ = 0;
