@@ -1,5 +1,6 @@
 #include "lammps/pair_lubricate_bmpoly.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -267,6 +268,13 @@ void PairLubricateBmpoly::gather_candidates()
       candidates_.push_back({i, j, jw, tabulated ? k : k + stride * stride});
     }
   }
+  // Runs of one type pair (stable: within a run, the list's order).
+  std::stable_sort(candidates_.begin(), candidates_.end(),
+                   [](const Candidate &a, const Candidate &b) { return a.k < b.k; });
+  tabulated_candidates_ = static_cast<int>(
+      std::lower_bound(candidates_.begin(), candidates_.end(), stride * stride,
+                       [](const Candidate &a, int k) { return a.k < k; }) -
+      candidates_.begin());
 
   const double *x_flat = rows<const double>(atom->x);
   x_at_gathering_.assign(x_flat, x_flat + 3 * nlocal);
@@ -329,6 +337,8 @@ template <class R> struct Lanes;
 template <> struct Lanes<double> {
   static constexpr int count = 1;
   template <class G> static double gather(G g) { return g(0); }
+  static double load(const double *p) { return *p; }
+  static double broadcast(double v) { return v; }
   static double get(double v, int) { return v; }
   static double sqrt(double v) { return std::sqrt(v); }
   static bool all_below(double v, double limit) { return v < limit; }
@@ -340,6 +350,12 @@ template <> struct Lanes<Double4> {
   template <class G> RHEO_LUBRICATION_INLINE static Double4 gather(G g) {
     return Double4{g(0), g(1), g(2), g(3)};
   }
+  RHEO_LUBRICATION_INLINE static Double4 load(const double *p) {
+    Double4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
   RHEO_LUBRICATION_INLINE static double get(Double4 v, int lane) { return v[lane]; }
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) {
     return Double4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
@@ -383,37 +399,39 @@ RHEO_LUBRICATION_INLINE void add_to_rows4(double *p, Double4 x, Double4 y, Doubl
 }  // namespace
 
 /* ----------------------------------------------------------------------
-   loads of Lanes<R>::count close pairs with tabulated prefactors, c[0], c[1], ...
+   loads of Lanes<R>::count close pairs with tabulated prefactors, close_[c0], ...
+   (with one_type_pair, all of the type pair of the first)
 ------------------------------------------------------------------------- */
 
-template <class R>
-RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candidate *c)
+template <class R, bool one_type_pair>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 {
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
-  const auto *x = rows<const Triple>(atom->x);
+  const Candidate *c = close_.data() + c0;
   const auto *v = rows<const Triple>(atom->v);
   const auto *omega = rows<const Triple>(atom->omega);
   auto *f = rows<Triple>(atom->f);
   auto *torque = rows<Triple>(atom->torque);
   const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
+#define RHEO_PREFACTOR(name) \
+  (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
 
-  const Vec3T<R> d{RHEO_LANES(x[q.j].x - x[q.i].x), RHEO_LANES(x[q.j].y - x[q.i].y),
-                   RHEO_LANES(x[q.j].z - x[q.i].z)};    // i to j
+  const Vec3T<R> d{L::load(close_dx_.data() + c0), L::load(close_dy_.data() + c0),
+                   L::load(close_dz_.data() + c0)};    // i to j
   const R rsq = d.x * d.x + d.y * d.y + d.z * d.z;
   const R r = L::sqrt(rsq);
   const rheo::lubrication::PairPrefactorsT<R> p{
-      RHEO_LANES(table[q.k].half_radius_sum), RHEO_LANES(table[q.k].xa_inverse_gap),
-      RHEO_LANES(table[q.k].xa_log),          RHEO_LANES(table[q.k].ya_log),
-      RHEO_LANES(table[q.k].yb_i_log),        RHEO_LANES(table[q.k].yb_j_log),
-      RHEO_LANES(table[q.k].yc11_log),        RHEO_LANES(table[q.k].yc12_log),
-      RHEO_LANES(table[q.k].yc22_log)};
+      RHEO_PREFACTOR(half_radius_sum), RHEO_PREFACTOR(xa_inverse_gap), RHEO_PREFACTOR(xa_log),
+      RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
+      RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
+#undef RHEO_PREFACTOR
   const R gap = r - 2.0 * p.half_radius_sum;
   if (!L::all_below(gap, lub_.h_cut)) {
     // Within reach by rsq but not by the gap (rounding at the boundary): zero resistance.
     if (L::count > 1)
-      for (int lane = 0; lane < L::count; lane++) close_pair_loads<double>(c + lane);
+      for (int lane = 0; lane < L::count; lane++) close_pair_loads<double, false>(c0 + lane);
     return;
   }
   if (eflag_global)
@@ -430,8 +448,9 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candida
   const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
   const R inverse_r = 1.0 / r;
   const Vec3T<R> n{d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
-  const Vec3T<R> du{RHEO_LANES(v[q.j].x - v[q.i].x), RHEO_LANES(v[q.j].y - v[q.i].y),
-                    RHEO_LANES(v[q.j].z - v[q.i].z)};
+  const Vec3T<R> du{RHEO_LANES(v[q.j].x) - RHEO_LANES(v[q.i].x),
+                    RHEO_LANES(v[q.j].y) - RHEO_LANES(v[q.i].y),
+                    RHEO_LANES(v[q.j].z) - RHEO_LANES(v[q.i].z)};
   const Vec3T<R> omega_i{RHEO_LANES(omega[q.i].x), RHEO_LANES(omega[q.i].y),
                          RHEO_LANES(omega[q.i].z)};
   const Vec3T<R> omega_j{RHEO_LANES(omega[q.j].x), RHEO_LANES(omega[q.j].y),
@@ -441,10 +460,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candida
 
   // Applied pair after pair, as a loop over the pairs would, from one store of each
   // vector (reading a lane of a register one at a time costs a copy each).
-  alignas(32) double out[12][L::count];
-  const R results[12] = {loads.force_i.x,  loads.force_i.y,  loads.force_i.z,  loads.torque_i.x,
-                         loads.torque_i.y, loads.torque_i.z, loads.torque_j.x, loads.torque_j.y,
-                         loads.torque_j.z, d.x,              d.y,              d.z};
+  alignas(32) double out[9][L::count];
+  const R results[9] = {loads.force_i.x,  loads.force_i.y,  loads.force_i.z,
+                        loads.torque_i.x, loads.torque_i.y, loads.torque_i.z,
+                        loads.torque_j.x, loads.torque_j.y, loads.torque_j.z};
   std::memcpy(out, results, sizeof out);
   for (int lane = 0; lane < L::count; lane++) {
     const int i = c[lane].i, jw = c[lane].jw;
@@ -466,7 +485,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candida
     if (vflag_either) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
-      const double dx = out[9][lane], dy = out[10][lane], dz = out[11][lane];
+      const double dx = close_dx_[c0 + lane], dy = close_dy_[c0 + lane], dz = close_dz_[c0 + lane];
       v_tally_tensor(i, jw >= 0 ? jw : c[lane].j, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));
@@ -475,13 +494,18 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const Candida
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
-// The loads of close[0, 4 m), four pairs at a time; returns 4 m. AVX2 without FMA: the
-// same IEEE operations as the double loop, so the same numbers.
-__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(
-    const Candidate *close, int nclose)
+// The loads of close_[0, 4 m), four pairs at a time; returns 4 m. AVX2 without FMA: the
+// same IEEE operations as the double loop, so the same numbers. close_ is in runs of one
+// type pair: four pairs whose first and last share it share the prefactors.
+__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int nclose)
 {
+  const Candidate *close = close_.data();
   int c = 0;
-  for (; c + 3 < nclose; c += 4) close_pair_loads<Double4>(close + c);
+  for (; c + 3 < nclose; c += 4)
+    if (close[c].k == close[c + 3].k)
+      close_pair_loads<Double4, true>(c);
+    else
+      close_pair_loads<Double4, false>(c);
   return c;
 }
 #endif
@@ -549,28 +573,38 @@ void PairLubricateBmpoly::compute_pair_terms()
   const auto *x = rows<const Triple>(atom->x);
   const double *reach_sq = type_reach_sq_.data();
 
-  // Candidates within reach, (max r_i + max r_j + h_cut)^2 of the type pair (exact for
-  // tabulated pairs, an upper bound for the others), go to close_ when their prefactors
-  // are tabulated (k < ntypes_sq), evaluated four at a time below.
-  if (close_.size() < candidates_.size()) close_.resize(candidates_.size());
+  // Tabulated candidates within reach, (r_i + r_j + h_cut)^2 of the type pair, go to
+  // close_ with their i-to-j vector, evaluated four at a time below; the others (own
+  // radii, at the end) check their reach themselves.
+  const int ntabulated = tabulated_candidates_;
+  if (close_.size() < static_cast<size_t>(ntabulated)) {
+    close_.resize(ntabulated);
+    close_dx_.resize(ntabulated);
+    close_dy_.resize(ntabulated);
+    close_dz_.resize(ntabulated);
+  }
+  const Candidate *candidates = candidates_.data();
   Candidate *close = close_.data();
+  double *close_dx = close_dx_.data(), *close_dy = close_dy_.data(), *close_dz = close_dz_.data();
   int nclose = 0;
-  const int ntypes_sq = (atom->ntypes + 1) * (atom->ntypes + 1);
-  for (const Candidate &c : candidates_) {
+  for (int m = 0; m < ntabulated; m++) {
+    const Candidate &c = candidates[m];
     const Triple &xi = x[c.i], &xj = x[c.j];
     const double dx = xj.x - xi.x, dy = xj.y - xi.y, dz = xj.z - xi.z;
     if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
-    if (c.k < ntypes_sq)
-      close[nclose++] = c;
-    else
-      own_radii_pair_loads(c);
+    close[nclose] = c;
+    close_dx[nclose] = dx;
+    close_dy[nclose] = dy;
+    close_dz[nclose] = dz;
+    nclose++;
   }
+  for (size_t m = ntabulated; m < candidates_.size(); m++) own_radii_pair_loads(candidates[m]);
 
   int c = 0;
 #if defined(RHEO_LUBRICATION_LANES)
-  if (use_avx2_) c = close_pair_loads_avx2(close, nclose);
+  if (use_avx2_) c = close_pair_loads_avx2(nclose);
 #endif
-  for (; c < nclose; c++) close_pair_loads<double>(close + c);
+  for (; c < nclose; c++) close_pair_loads<double, false>(c);
 }
 
 /* ----------------------------------------------------------------------

@@ -67,8 +67,15 @@ class PairLubricateBmpoly : public Pair {
     int k;     // type pair index, itype * (ntypes + 1) + jtype, + (ntypes + 1)^2 when
                // the radii were not their types' at the gathering (own prefactors)
   };
+  // Sorted by k at the gathering (own-prefactor pairs last, from tabulated_candidates_
+  // on), so that the close pairs come in runs of one type pair: four pairs of a run share
+  // their prefactors, broadcast instead of gathered lane by lane.
   std::vector<Candidate> candidates_;
-  std::vector<Candidate> close_;    // this step's candidates within reach (scratch)
+  int tabulated_candidates_ = 0;
+  // This step's tabulated candidates within reach (scratch), with their i-to-j vectors as
+  // the filter computed them (one array per component: four pairs are one load each).
+  std::vector<Candidate> close_;
+  std::vector<double> close_dx_, close_dy_, close_dz_;
   std::vector<double> type_candidate_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
   std::vector<double> radius_at_gathering_;    // owned and ghost atoms' radii
@@ -83,8 +90,8 @@ class PairLubricateBmpoly : public Pair {
   double max_displacement_sq() const;    // of owned atoms since the gathering
   void allocate();
   void compute_pair_terms();
-  template <class R> void close_pair_loads(const Candidate *c);
-  int close_pair_loads_avx2(const Candidate *close, int nclose);
+  template <class R, bool one_type_pair> void close_pair_loads(int c);
+  int close_pair_loads_avx2(int nclose);
   void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
   // Adds the drag; returns the largest squared displacement of an owned atom since the
