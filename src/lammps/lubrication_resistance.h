@@ -92,13 +92,27 @@ RHEO_LUBRICATION_INLINE double log_positive(double x) {
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
+#if !defined(__clang__)
+// Whether any lane of a comparison is true, in one vmovmskpd rather than four lane
+// extractions. The builtin exists only for AVX targets: declared so here, not
+// always_inline (GCC refuses that into the default-target templates), and inlined into
+// the AVX2 loops that reach it.
+#pragma GCC push_options
+#pragma GCC target("avx2")
+template <class M> inline bool any_lane(M mask) {
+  return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask)) != 0;
+}
+#pragma GCC pop_options
+#else
+template <class M> RHEO_LUBRICATION_INLINE bool any_lane(M m) { return m[0] | m[1] | m[2] | m[3]; }
+#endif
 // Four lanes: the same bits and operations; k is converted through 2^52 + k + 2048
 // (exact, as the cast above), there being no vector 64-bit arithmetic shift or
 // integer-to-double conversion before AVX-512.
 RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
   const Bits4 bits = reinterpret_cast<Bits4>(x);
   const auto outside = (bits - 0x0010000000000000ULL) >= 0x7fe0000000000000ULL;
-  if (outside[0] | outside[1] | outside[2] | outside[3])
+  if (any_lane(outside))
     return Double4{log_positive(x[0]), log_positive(x[1]), log_positive(x[2]), log_positive(x[3])};
   const Bits4 t = bits - 0x3fe6a09e667f3bcdULL;
   const Bits4 m_bits = bits - (t & 0xfff0000000000000ULL);

@@ -345,6 +345,17 @@ template <> struct Lanes<double> {
 };
 #if defined(RHEO_LUBRICATION_LANES)
 using rheo::lubrication::Double4;
+#if !defined(__clang__)
+// vsqrtpd (correctly rounded, as sqrtsd: the same numbers) and vmovmskpd, which generic
+// vectors do not reach (std::sqrt lane by lane also tests for errno). The builtins exist
+// only for AVX targets: declared so here, not always_inline (GCC refuses that into the
+// templates), and inlined into the AVX2 loops that call them.
+#pragma GCC push_options
+#pragma GCC target("avx2")
+inline Double4 sqrt_lanes(Double4 v) { return __builtin_ia32_sqrtpd256(v); }
+inline bool all_lanes(Double4 mask) { return __builtin_ia32_movmskpd256(mask) == 0xf; }
+#pragma GCC pop_options
+#endif
 template <> struct Lanes<Double4> {
   static constexpr int count = 4;
   template <class G> RHEO_LUBRICATION_INLINE static Double4 gather(G g) {
@@ -357,12 +368,19 @@ template <> struct Lanes<Double4> {
   }
   RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
   RHEO_LUBRICATION_INLINE static double get(Double4 v, int lane) { return v[lane]; }
+#if !defined(__clang__)
+  RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) { return sqrt_lanes(v); }
+  RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
+    return all_lanes(reinterpret_cast<Double4>(v < Double4{limit, limit, limit, limit}));
+  }
+#else
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) {
     return Double4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
   }
   RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
     return v[0] < limit && v[1] < limit && v[2] < limit && v[3] < limit;
   }
+#endif
 };
 
 // Four consecutive atoms' triples (12 doubles) as x, y and z lanes, and back: the drag
