@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "spec/input_error.h"
+#include "store/db_path.h"
 #include "store/results_store.h"
 #include "store/schema.h"
 #include "store/sqlite_connection.h"
@@ -46,12 +48,10 @@ constexpr const char* kOrigin =
 
 }  // namespace
 
-TaskStoreMerger::TaskStoreMerger(const std::string& main_db) {
-  { ResultsStore::open(main_db); }  // creates and migrates; validates the file
-  db_ = std::make_unique<sqlite::Connection>(main_db, SQLITE_OPEN_READWRITE);
-  sqlite3_busy_timeout(db_->handle(), 30000);
-  db_->exec("PRAGMA foreign_keys = ON");
-}
+// The main database is opened once, by the connection that creates, validates and
+// migrates it (a second open re-read its schema, and closing the first checkpointed its WAL).
+TaskStoreMerger::TaskStoreMerger(const std::string& main_db)
+    : db_(open_store_connection(main_db)) {}
 
 TaskStoreMerger::~TaskStoreMerger() = default;
 
@@ -60,12 +60,29 @@ MergeCounts merge_task_store(const std::string& main_db, const std::string& task
 }
 
 MergeCounts TaskStoreMerger::merge(const std::string& task_db) {
-  { ResultsStore::open_read_only(task_db); }  // a rheo-campaign database of a known version
+  check_existing_db_path(task_db);  // ATTACH would create a missing file
   sqlite::Connection& db = *db_;
-  {
+  // Detached on every way out, so that the next file can be attached as `task`.
+  struct Detach {
+    sqlite::Connection& db;
+    ~Detach() { sqlite3_exec(db.handle(), "DETACH DATABASE task", nullptr, nullptr, nullptr); }
+  } detach{db};
+  // A rheo-campaign database of a known version (read through the attachment: a
+  // connection of its own would parse its schema once more).
+  try {
     auto attach = db.prepare("ATTACH DATABASE ? AS task");
     attach.bind(1, task_db);  // only read below
     attach.run();
+    if (check_compatible(db, "task") == 0)
+      throw InputError("--db", task_db, "empty database: no campaign was run into it");
+  } catch (const IncompatibleDatabase& e) {
+    throw InputError("--db", task_db, e.what());
+  } catch (const sqlite::SqliteError& e) {
+    const int primary = e.code() & 0xff;
+    if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT || primary == SQLITE_CANTOPEN ||
+        primary == SQLITE_PERM)
+      throw InputError("--db", task_db, e.what());
+    throw;
   }
   MergeCounts counts;
   {
@@ -147,7 +164,6 @@ MergeCounts TaskStoreMerger::merge(const std::string& task_db) {
     }
     transaction.commit();
   }
-  db.exec("DETACH DATABASE task");
   return counts;
 }
 

@@ -61,7 +61,11 @@ std::string describe(const RunOwner& owner) {
 
 struct ResultsStore::Impl {
   Impl(std::string path_in, int flags, bool read_only_in)
-      : path(std::move(path_in)), read_only(read_only_in), db(path, flags) {}
+      : path(std::move(path_in)), read_only(read_only_in),
+        connection(std::make_unique<sqlite::Connection>(path, flags)), db(*connection) {}
+  Impl(std::string path_in, std::unique_ptr<sqlite::Connection> open)
+      : path(std::move(path_in)), read_only(false), connection(std::move(open)),
+        db(*connection) {}
 
   void require_writable(const char* call) const {
     if (read_only) {
@@ -98,7 +102,8 @@ struct ResultsStore::Impl {
 
   std::string path;
   bool read_only;
-  sqlite::Connection db;
+  std::unique_ptr<sqlite::Connection> connection;
+  sqlite::Connection& db;
   std::mutex mutex;
 };
 
@@ -114,10 +119,16 @@ ResultsStore ResultsStore::open_private_copy(const std::string& path) {
 }
 
 ResultsStore ResultsStore::open_writable(const std::string& path, bool private_copy) {
+  return ResultsStore(std::make_unique<Impl>(path, open_store_connection(path, private_copy)));
+}
+
+std::unique_ptr<sqlite::Connection> open_store_connection(const std::string& path,
+                                                          bool private_copy) {
   check_writable_db_path(path);
   try {
-    auto impl = std::make_unique<Impl>(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, false);
-    sqlite::Connection& db = impl->db;
+    auto connection = std::make_unique<sqlite::Connection>(
+        path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    sqlite::Connection& db = *connection;
     sqlite3_busy_timeout(db.handle(), kBusyTimeoutMs);
     check_compatible(db);  // before anything writes to a file that may not be ours
     if (private_copy) {
@@ -130,7 +141,7 @@ ResultsStore ResultsStore::open_writable(const std::string& path, bool private_c
       db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
     }
     migrate(db);
-    return ResultsStore(std::move(impl));
+    return connection;
   } catch (const IncompatibleDatabase& e) {
     throw InputError("--db", path, e.what());
   } catch (const sqlite::SqliteError& e) {

@@ -19,6 +19,10 @@
 
 namespace rheo {
 
+namespace sqlite {
+class Connection;
+}
+
 struct PointRecord {
   std::string hash;  // canonical hash of `point` (the key: same hash, same point)
   std::string json;  // canonical JSON of `point`
@@ -130,5 +134,12 @@ class ResultsStore {
   static ResultsStore open_writable(const std::string& path, bool private_copy);
   std::unique_ptr<Impl> impl_;
 };
+
+// The connection ResultsStore::open (private_copy: open_private_copy) writes through:
+// the file created if missing, checked, journal mode and syncs set, migrated; the same
+// InputError "--db" for a file that is no rheo database. For code that writes the store
+// with its own SQL (merge), without a second open of the file.
+std::unique_ptr<sqlite::Connection> open_store_connection(const std::string& path,
+                                                          bool private_copy = false);
 
 }  // namespace rheo

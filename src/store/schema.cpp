@@ -189,8 +189,9 @@ ALTER TABLE runs ADD COLUMN origin TEXT;
 CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
 )sql";
 
-std::int64_t pragma_int(sqlite::Connection& db, const char* name) {
-  return db.scalar_int(std::string("PRAGMA ") + name);
+std::int64_t pragma_int(sqlite::Connection& db, const char* name,
+                        const std::string& schema = "main") {
+  return db.scalar_int("PRAGMA " + schema + "." + name);
 }
 
 }  // namespace
@@ -202,30 +203,31 @@ const std::vector<Migration>& schema_migrations() {
 
 int latest_schema_version() { return schema_migrations().back().version; }
 
-void check_compatible(sqlite::Connection& db) {
-  const auto version = pragma_int(db, "user_version");
+std::int64_t check_compatible(sqlite::Connection& db, const std::string& schema) {
+  const auto version = pragma_int(db, "user_version", schema);
   if (version > latest_schema_version()) {
     throw IncompatibleDatabase("database schema version " + std::to_string(version) +
                                " is newer than this rheo-campaign (" +
                                std::to_string(latest_schema_version()) + "): update the tool");
   }
-  const auto application = pragma_int(db, "application_id");
+  const auto application = pragma_int(db, "application_id", schema);
   if (version > 0 && application != kApplicationId) {
     throw IncompatibleDatabase("not a rheo-campaign database (application_id " +
                                std::to_string(application) + ")");
   }
-  if (version == 0 && db.scalar_int("SELECT count(*) FROM sqlite_schema") > 0) {
+  if (version == 0 &&
+      db.scalar_int("SELECT count(*) FROM " + schema + ".sqlite_schema") > 0) {
     throw IncompatibleDatabase("not a rheo-campaign database (it has tables but no schema "
                                "version)");
   }
+  return version;
 }
 
 void migrate(sqlite::Connection& db) {
-  check_compatible(db);
   // Up to date (every open after the first): no write transaction at all. Opening a
   // database is on the path of every point (orchestrator, merge), and taking the write
   // lock once per migration cost more than the rest of the open.
-  if (pragma_int(db, "user_version") >= latest_schema_version()) return;
+  if (check_compatible(db) >= latest_schema_version()) return;
   // The pending migrations in one transaction: a new file is created in one commit.
   sqlite::Transaction transaction(db);
   // Re-check under the write lock: another process may have migrated meanwhile.

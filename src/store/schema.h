@@ -3,6 +3,7 @@
 // holds the number of the last one applied.
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,8 +28,9 @@ class IncompatibleDatabase : public std::runtime_error {
 };
 
 // Reads only: throws IncompatibleDatabase unless the file is empty or a rheo-campaign
-// database of a schema version this build knows.
-void check_compatible(sqlite::Connection& db);
+// database of a schema version this build knows. `schema`: "main", or the name of an
+// attached database. Returns its schema version (PRAGMA user_version).
+std::int64_t check_compatible(sqlite::Connection& db, const std::string& schema = "main");
 
 // check_compatible, then the migrations the database lacks, each in its own transaction.
 void migrate(sqlite::Connection& db);
