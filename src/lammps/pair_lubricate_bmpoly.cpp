@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
@@ -353,9 +354,16 @@ using rheo::lubrication::Double4;
 #pragma GCC push_options
 #pragma GCC target("avx2")
 inline Double4 sqrt_lanes(Double4 v) { return __builtin_ia32_sqrtpd256(v); }
-inline bool all_lanes(Double4 mask) { return __builtin_ia32_movmskpd256(mask) == 0xf; }
+template <class M> inline int lane_bits(M mask) {
+  return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask));
+}
 #pragma GCC pop_options
+#else
+template <class M> RHEO_LUBRICATION_INLINE int lane_bits(M m) {
+  return (m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8);
+}
 #endif
+typedef double Double2 __attribute__((vector_size(16)));
 template <> struct Lanes<Double4> {
   static constexpr int count = 4;
   template <class G> RHEO_LUBRICATION_INLINE static Double4 gather(G g) {
@@ -371,7 +379,7 @@ template <> struct Lanes<Double4> {
 #if !defined(__clang__)
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) { return sqrt_lanes(v); }
   RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
-    return all_lanes(reinterpret_cast<Double4>(v < Double4{limit, limit, limit, limit}));
+    return lane_bits(v < Double4{limit, limit, limit, limit}) == 0xf;
   }
 #else
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) {
@@ -528,6 +536,65 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(i
 }
 #endif
 
+#if defined(RHEO_LUBRICATION_LANES)
+// The filter of compute_pair_terms on candidates [0, 4 m), four at a time; returns 4 m.
+// Each candidate's rsq by the double loop's operations (x and y as one 128-bit
+// subtraction), one comparison for four, and no branch on its outcome: every candidate
+// is stored at nclose, which then moves past the kept ones only.
+__attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose)
+{
+  typedef long long Index4 __attribute__((vector_size(32)));
+  const double *x = rows<const double>(atom->x);
+  const double *reach_sq = type_reach_sq_.data();
+  const Candidate *candidates = candidates_.data();
+  Candidate *close = close_.data();
+  double *close_dx = close_dx_.data(), *close_dy = close_dy_.data(), *close_dz = close_dz_.data();
+  std::ptrdiff_t n = nclose;
+  int m = 0;
+  for (; m + 3 < tabulated_candidates_; m += 4) {
+    const Candidate *c = candidates + m;
+    Double2 dxy[4];
+    double dz[4];
+#pragma GCC unroll 4
+    for (int lane = 0; lane < 4; lane++) {
+      const double *xi = x + 3 * std::ptrdiff_t{c[lane].i}, *xj = x + 3 * std::ptrdiff_t{c[lane].j};
+      Double2 ai, aj;
+      std::memcpy(&ai, xi, sizeof ai);
+      std::memcpy(&aj, xj, sizeof aj);
+      dxy[lane] = aj - ai;
+      dz[lane] = xj[2] - xi[2];
+    }
+    // Lanes in the order 0 2 1 3 (what unpacking the x and y of two pairs gives).
+    const Double4 a{dxy[0][0], dxy[0][1], dxy[1][0], dxy[1][1]};
+    const Double4 b{dxy[2][0], dxy[2][1], dxy[3][0], dxy[3][1]};
+#if defined(__clang__)
+    const Double4 dx = __builtin_shufflevector(a, b, 0, 4, 2, 6);
+    const Double4 dy = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+#else
+    const Double4 dx = __builtin_shuffle(a, b, Index4{0, 4, 2, 6});
+    const Double4 dy = __builtin_shuffle(a, b, Index4{1, 5, 3, 7});
+#endif
+    const Double4 z{dz[0], dz[2], dz[1], dz[3]};
+    const Double4 rsq = dx * dx + dy * dy + z * z;
+    const double r0 = reach_sq[c[0].k];
+    const Double4 reach = c[0].k == c[3].k    // runs of one type pair (sorted)
+        ? Double4{r0, r0, r0, r0}
+        : Double4{r0, reach_sq[c[2].k], reach_sq[c[1].k], reach_sq[c[3].k]};
+    const int kept = ~lane_bits(rsq >= reach);    // as the double loop's rejection
+#pragma GCC unroll 4
+    for (int lane = 0; lane < 4; lane++) {
+      close[n] = c[lane];
+      close_dx[n] = dxy[lane][0];
+      close_dy[n] = dxy[lane][1];
+      close_dz[n] = dz[lane];
+      n += (kept >> (lane == 1 ? 2 : lane == 2 ? 1 : lane)) & 1;    // lanes 0 2 1 3
+    }
+  }
+  nclose = static_cast<int>(n);
+  return m;
+}
+#endif
+
 /* ----------------------------------------------------------------------
    pairwise lubrication on the particles' own relative motion (Ball & Melrose)
 ------------------------------------------------------------------------- */
@@ -604,8 +671,11 @@ void PairLubricateBmpoly::compute_pair_terms()
   const Candidate *candidates = candidates_.data();
   Candidate *close = close_.data();
   double *close_dx = close_dx_.data(), *close_dy = close_dy_.data(), *close_dz = close_dz_.data();
-  int nclose = 0;
-  for (int m = 0; m < ntabulated; m++) {
+  int m = 0, nclose = 0;
+#if defined(RHEO_LUBRICATION_LANES)
+  if (use_avx2_) m = filter_avx2(nclose);
+#endif
+  for (; m < ntabulated; m++) {
     const Candidate &c = candidates[m];
     const Triple &xi = x[c.i], &xj = x[c.j];
     const double dx = xj.x - xi.x, dy = xj.y - xi.y, dz = xj.z - xi.z;

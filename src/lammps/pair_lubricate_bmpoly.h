@@ -92,6 +92,7 @@ class PairLubricateBmpoly : public Pair {
   void compute_pair_terms();
   template <class R, bool one_type_pair> void close_pair_loads(int c);
   int close_pair_loads_avx2(int nclose);
+  int filter_avx2(int &nclose);
   void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
   // Adds the drag; returns the largest squared displacement of an owned atom since the
