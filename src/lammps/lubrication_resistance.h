@@ -296,12 +296,23 @@ template <class R> struct DragLoadsT {
 };
 using DragLoads = DragLoadsT<double>;
 
+// The two coefficients, -6 pi eta a and -8 pi eta a^3 (the pair style's AVX2 drag loop
+// applies them to whole rows of four atoms).
+template <class R> struct DragCoefficientsT {
+  R translation;
+  R rotation;
+};
+template <class R>
+RHEO_LUBRICATION_INLINE DragCoefficientsT<R> stokes_drag_coefficients(R a, double viscosity) {
+  constexpr double pi = 3.14159265358979323846;
+  return {-(6 * pi * viscosity * a), -(8 * pi * viscosity * a * a * a)};
+}
+
 template <class R>
 RHEO_LUBRICATION_INLINE DragLoadsT<R> stokes_drag(R a, double viscosity, Vec3T<R> velocity_minus_flow,
                                                   Vec3T<R> omega_minus_flow) {
-  constexpr double pi = 3.14159265358979323846;
-  return {-(6 * pi * viscosity * a) * velocity_minus_flow,
-          -(8 * pi * viscosity * a * a * a) * omega_minus_flow};
+  const DragCoefficientsT<R> c = stokes_drag_coefficients(a, viscosity);
+  return {c.translation * velocity_minus_flow, c.rotation * omega_minus_flow};
 }
 
 // Magnitude of the single-sphere stresslet S = (20/3) pi eta a^3 E_inf; summed over the

@@ -408,18 +408,24 @@ RHEO_LUBRICATION_INLINE void load_rows4(const double *p, Double4 &x, Double4 &y,
   y = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
   z = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
 }
-RHEO_LUBRICATION_INLINE void add_to_rows4(double *p, Double4 x, Double4 y, Double4 z) {
-  Double4 a, b, c;
-  std::memcpy(&a, p, sizeof a);
-  std::memcpy(&b, p + 4, sizeof b);
-  std::memcpy(&c, p + 8, sizeof c);
-  a += RHEO_SHUFFLE(RHEO_SHUFFLE(x, y, 0, 4, 1, 1), z, 0, 1, 4, 2);
-  b += RHEO_SHUFFLE(RHEO_SHUFFLE(y, z, 1, 5, 1, 2), x, 0, 1, 6, 3);
-  c += RHEO_SHUFFLE(RHEO_SHUFFLE(z, x, 2, 7, 2, 3), y, 0, 1, 7, 3);
-  std::memcpy(p, &a, sizeof a);
-  std::memcpy(p + 4, &b, sizeof b);
-  std::memcpy(p + 8, &c, sizeof c);
+RHEO_LUBRICATION_INLINE void rows_of4(Double4 x, Double4 y, Double4 z, Double4 &a, Double4 &b,
+                                      Double4 &c) {
+  a = RHEO_SHUFFLE(RHEO_SHUFFLE(x, y, 0, 4, 1, 1), z, 0, 1, 4, 2);
+  b = RHEO_SHUFFLE(RHEO_SHUFFLE(y, z, 1, 5, 1, 2), x, 0, 1, 6, 3);
+  c = RHEO_SHUFFLE(RHEO_SHUFFLE(z, x, 2, 7, 2, 3), y, 0, 1, 7, 3);
 }
+// One number per atom spread over the four atoms' rows: c0 c0 c0 c1 | c1 c1 c2 c2 | c2 c3 c3 c3.
+RHEO_LUBRICATION_INLINE void spread_over_rows4(Double4 v, Double4 &a, Double4 &b, Double4 &c) {
+  a = RHEO_SHUFFLE(v, v, 0, 0, 0, 1);
+  b = RHEO_SHUFFLE(v, v, 1, 1, 2, 2);
+  c = RHEO_SHUFFLE(v, v, 2, 3, 3, 3);
+}
+RHEO_LUBRICATION_INLINE Double4 load4(const double *p) {
+  Double4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+RHEO_LUBRICATION_INLINE void store4(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
 #undef RHEO_SHUFFLE
 #endif
 }  // namespace
@@ -752,11 +758,13 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
 
 #if defined(RHEO_LUBRICATION_LANES)
 // Atoms [0, 4 m) four at a time (AVX2, no FMA: the double loop's numbers); returns 4 m.
+// Only u_inf needs x, y and z apart (positions transposed in, u_inf back to rows): the
+// drag itself is a coefficient per atom times (v - u_inf) and (omega - omega_inf), done
+// on whole rows; the flow's numbers are stored four-wide, read as memory operands.
 template <bool measure_displacement>
 __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlow &flow,
                                                                    double &d2)
 {
-  using rheo::lubrication::Vec3T;
   const double *x = rows<const double>(atom->x);
   const double *v = rows<const double>(atom->v);
   const double *omega = rows<const double>(atom->omega);
@@ -765,26 +773,36 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlo
   const double *radius = atom->radius;
   const double *x0 = x_at_gathering_.data();
   const auto &g = flow.gradient;
+  const auto four = [](double s) { return Double4{s, s, s, s}; };
+  const Vec3 &w = flow.omega_inf;
+  const struct {
+    Double4 g00, g01, g02, g11, g12, g22, lo_x, lo_y, lo_z, u_x, u_y, u_z, w_a, w_b, w_c;
+  } c4 = {four(g[0][0]), four(g[0][1]), four(g[0][2]), four(g[1][1]),  four(g[1][2]),
+          four(g[2][2]), four(flow.lo.x), four(flow.lo.y), four(flow.lo.z), four(flow.u_lo.x),
+          four(flow.u_lo.y), four(flow.u_lo.z), Double4{w.x, w.y, w.z, w.x},
+          Double4{w.y, w.z, w.x, w.y}, Double4{w.z, w.x, w.y, w.z}};
   Double4 r2_max{};
   int i = 0;
   for (; i + 3 < atom->nlocal; i += 4) {
-    // The operations of drag_atoms<double>, lane by lane.
-    Double4 px, py, pz, vx, vy, vz, wx, wy, wz;
+    // The operations of drag_atoms<double>, atom by atom.
+    Double4 px, py, pz;
     load_rows4(x + 3 * i, px, py, pz);
-    load_rows4(v + 3 * i, vx, vy, vz);
-    load_rows4(omega + 3 * i, wx, wy, wz);
-    Double4 a;
-    std::memcpy(&a, radius + i, sizeof a);
-    const Double4 dx = px - flow.lo.x, dy = py - flow.lo.y, dz = pz - flow.lo.z;
-    const Vec3T<Double4> u_inf{flow.u_lo.x + (g[0][0] * dx + g[0][1] * dy + g[0][2] * dz),
-                               flow.u_lo.y + (g[1][1] * dy + g[1][2] * dz),
-                               flow.u_lo.z + g[2][2] * dz};
-    const Vec3T<Double4> w_rel{wx - flow.omega_inf.x, wy - flow.omega_inf.y,
-                               wz - flow.omega_inf.z};
-    const auto drag = rheo::lubrication::stokes_drag(
-        a, lub_.viscosity, Vec3T<Double4>{vx, vy, vz} - u_inf, w_rel);
-    add_to_rows4(f + 3 * i, drag.force.x, drag.force.y, drag.force.z);
-    add_to_rows4(torque + 3 * i, drag.torque.x, drag.torque.y, drag.torque.z);
+    const Double4 dx = px - c4.lo_x, dy = py - c4.lo_y, dz = pz - c4.lo_z;
+    Double4 ua, ub, uc;    // u_inf
+    rows_of4(c4.u_x + (c4.g00 * dx + c4.g01 * dy + c4.g02 * dz), c4.u_y + (c4.g11 * dy + c4.g12 * dz),
+             c4.u_z + c4.g22 * dz, ua, ub, uc);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(load4(radius + i), lub_.viscosity);
+    Double4 ta, tb, tc, ra, rb, rc;
+    spread_over_rows4(drag.translation, ta, tb, tc);
+    spread_over_rows4(drag.rotation, ra, rb, rc);
+    double *fi = f + 3 * i, *ti = torque + 3 * i;
+    const double *vi = v + 3 * i, *wi = omega + 3 * i;
+    store4(fi, load4(fi) + ta * (load4(vi) - ua));
+    store4(fi + 4, load4(fi + 4) + tb * (load4(vi + 4) - ub));
+    store4(fi + 8, load4(fi + 8) + tc * (load4(vi + 8) - uc));
+    store4(ti, load4(ti) + ra * (load4(wi) - c4.w_a));
+    store4(ti + 4, load4(ti + 4) + rb * (load4(wi + 4) - c4.w_b));
+    store4(ti + 8, load4(ti + 8) + rc * (load4(wi + 8) - c4.w_c));
     if (measure_displacement) {
       Double4 qx, qy, qz;
       load_rows4(x0 + 3 * i, qx, qy, qz);
