@@ -9,7 +9,7 @@ namespace rheo {
 namespace {
 
 // Version 1. Timestamps are UTC ISO-8601 text ("2026-12-13T01:00:00.123Z").
-constexpr std::string_view kSchemaV1 = R"sql(
+constexpr std::string_view kSchemaV1Head = R"sql(
 CREATE TABLE campaigns (
   id          INTEGER PRIMARY KEY,
   name        TEXT NOT NULL UNIQUE,
@@ -88,6 +88,10 @@ CREATE TABLE runs (
   wall_seconds    REAL,
   steps           INTEGER,
   workdir         TEXT
+)sql";
+// The rest of version 1, after the columns of `runs` (a new database gets the columns of
+// later versions there, kSchemaNewRunsColumns).
+constexpr std::string_view kSchemaV1Tail = R"sql(
 );
 CREATE INDEX runs_by_point ON runs(point_hash, id);
 -- A point is done at most once and run by at most one process at a time.
@@ -189,6 +193,25 @@ ALTER TABLE runs ADD COLUMN origin TEXT;
 CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
 )sql";
 
+// A new database is created at the latest version in one script: the columns that later
+// versions ALTER into `runs` are in its CREATE TABLE (same names, types and order as the
+// ALTERs give). Each ALTER TABLE re-parses and re-checks the whole schema; the two of
+// version 3 cost more than creating all of version 1 (new task databases and main
+// databases are created on the path of every first point). A new version's migration
+// must be added here too (both paths give the same tables, columns, indexes and views:
+// PRAGMA table_info/index_list compared when this was written).
+constexpr std::string_view kSchemaNewRunsColumns = R"sql(,
+  heartbeat_at    TEXT,
+  origin          TEXT)sql";
+constexpr std::string_view kSchemaNewV3Rest = R"sql(
+CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
+)sql";
+
+const std::string& schema_v1() {
+  static const std::string sql = std::string(kSchemaV1Head) + std::string(kSchemaV1Tail);
+  return sql;
+}
+
 std::int64_t pragma_int(sqlite::Connection& db, const char* name,
                         const std::string& schema = "main") {
   return db.scalar_int("PRAGMA " + schema + "." + name);
@@ -196,8 +219,17 @@ std::int64_t pragma_int(sqlite::Connection& db, const char* name,
 
 }  // namespace
 
+const std::string& new_database_schema() {
+  static const std::string sql = std::string(kSchemaV1Head) +
+                                 std::string(kSchemaNewRunsColumns) +
+                                 std::string(kSchemaV1Tail) + std::string(kSchemaV2Fits) +
+                                 std::string(kSchemaNewV3Rest);
+  return sql;
+}
+
 const std::vector<Migration>& schema_migrations() {
-  static const std::vector<Migration> migrations = {{1, kSchemaV1}, {2, kSchemaV2Fits}, {3, kSchemaV3Scaling}};
+  static const std::vector<Migration> migrations = {
+      {1, schema_v1()}, {2, kSchemaV2Fits}, {3, kSchemaV3Scaling}};
   return migrations;
 }
 
@@ -231,7 +263,14 @@ void migrate(sqlite::Connection& db) {
   // The pending migrations in one transaction: a new file is created in one commit.
   sqlite::Transaction transaction(db);
   // Re-check under the write lock: another process may have migrated meanwhile.
-  check_compatible(db);
+  const auto version = check_compatible(db);
+  if (version == 0) {  // a new file: the latest schema at once
+    db.exec(new_database_schema());
+    db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+    db.exec("PRAGMA user_version = " + std::to_string(latest_schema_version()));
+    transaction.commit();
+    return;
+  }
   for (const Migration& migration : schema_migrations()) {
     if (pragma_int(db, "user_version") >= migration.version) continue;
     db.exec(migration.sql);
