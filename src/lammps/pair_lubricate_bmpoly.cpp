@@ -340,6 +340,14 @@ template <> struct Lanes<double> {
   template <class G> static double gather(G g) { return g(0); }
   static double load(const double *p) { return *p; }
   static double broadcast(double v) { return v; }
+  static void store(double *p, double v) { *p = v; }
+  // Four numbers as one row of 4 per pair: row[0][k, k + 4).
+  static void store_rows(double (*row)[8], int k, double a, double b, double c, double d) {
+    row[0][k] = a;
+    row[0][k + 1] = b;
+    row[0][k + 2] = c;
+    row[0][k + 3] = d;
+  }
   static double get(double v, int) { return v; }
   static double sqrt(double v) { return std::sqrt(v); }
   static bool all_below(double v, double limit) { return v < limit; }
@@ -363,7 +371,6 @@ template <class M> RHEO_LUBRICATION_INLINE int lane_bits(M m) {
   return (m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8);
 }
 #endif
-typedef double Double2 __attribute__((vector_size(16)));
 template <> struct Lanes<Double4> {
   static constexpr int count = 4;
   template <class G> RHEO_LUBRICATION_INLINE static Double4 gather(G g) {
@@ -375,6 +382,10 @@ template <> struct Lanes<Double4> {
     return v;
   }
   RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
+  RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
+  // Four vectors transposed, row[lane][k, k + 4) = (a, b, c, d)[lane].
+  RHEO_LUBRICATION_INLINE static void store_rows(double (*row)[8], int k, Double4 a, Double4 b,
+                                                 Double4 c, Double4 d);
   RHEO_LUBRICATION_INLINE static double get(Double4 v, int lane) { return v[lane]; }
 #if !defined(__clang__)
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) { return sqrt_lanes(v); }
@@ -426,8 +437,25 @@ RHEO_LUBRICATION_INLINE Double4 load4(const double *p) {
   return v;
 }
 RHEO_LUBRICATION_INLINE void store4(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
+RHEO_LUBRICATION_INLINE void Lanes<Double4>::store_rows(double (*row)[8], int k, Double4 a,
+                                                        Double4 b, Double4 c, Double4 d) {
+  const Double4 ab_lo = RHEO_SHUFFLE(a, b, 0, 4, 2, 6), ab_hi = RHEO_SHUFFLE(a, b, 1, 5, 3, 7);
+  const Double4 cd_lo = RHEO_SHUFFLE(c, d, 0, 4, 2, 6), cd_hi = RHEO_SHUFFLE(c, d, 1, 5, 3, 7);
+  store4(row[0] + k, RHEO_SHUFFLE(ab_lo, cd_lo, 0, 1, 4, 5));
+  store4(row[1] + k, RHEO_SHUFFLE(ab_hi, cd_hi, 0, 1, 4, 5));
+  store4(row[2] + k, RHEO_SHUFFLE(ab_lo, cd_lo, 2, 3, 6, 7));
+  store4(row[3] + k, RHEO_SHUFFLE(ab_hi, cd_hi, 2, 3, 6, 7));
+}
 #undef RHEO_SHUFFLE
 #endif
+// (x, y) of a row as one 128-bit operation: the same numbers as two scalar ones.
+typedef double Double2 __attribute__((vector_size(16)));
+RHEO_LUBRICATION_INLINE Double2 load2(const double *p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+RHEO_LUBRICATION_INLINE void store2(double *p, Double2 v) { std::memcpy(p, &v, sizeof v); }
 }  // namespace
 
 /* ----------------------------------------------------------------------
@@ -490,39 +518,42 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 #undef RHEO_LANES
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
-  // Applied pair after pair, as a loop over the pairs would, from one store of each
-  // vector (reading a lane of a register one at a time costs a copy each).
-  alignas(32) double out[9][L::count];
-  const R results[9] = {loads.force_i.x,  loads.force_i.y,  loads.force_i.z,
-                        loads.torque_i.x, loads.torque_i.y, loads.torque_i.z,
-                        loads.torque_j.x, loads.torque_j.y, loads.torque_j.z};
-  std::memcpy(out, results, sizeof out);
+  // Applied pair after pair, as a loop over the pairs would, from the loads transposed
+  // into one row per pair (fx fy fz tix | tiy tiz tjx tjy, and tjz), so that x and y of
+  // each update are one 128-bit operation.
+  alignas(32) double out[L::count][8];
+  alignas(32) double out_tjz[L::count];
+  L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.force_i.z, loads.torque_i.x);
+  L::store_rows(out, 4, loads.torque_i.y, loads.torque_i.z, loads.torque_j.x, loads.torque_j.y);
+  L::store(out_tjz, loads.torque_j.z);
+#pragma GCC unroll 4
   for (int lane = 0; lane < L::count; lane++) {
     const int i = c[lane].i, jw = c[lane].jw;
-    const double fx = out[0][lane], fy = out[1][lane], fz = out[2][lane];
-    f[i].x += fx;
-    f[i].y += fy;
-    f[i].z += fz;
-    torque[i].x += out[3][lane];
-    torque[i].y += out[4][lane];
-    torque[i].z += out[5][lane];
+    const double *o = out[lane];
+    double *fi = &f[i].x, *ti = &torque[i].x;
+    store2(fi, load2(fi) + load2(o));
+    fi[2] += o[2];
+    store2(ti, load2(ti) + load2(o + 3));
+    ti[2] += o[5];
     if (jw >= 0) {
-      f[jw].x -= fx;
-      f[jw].y -= fy;
-      f[jw].z -= fz;
-      torque[jw].x += out[6][lane];
-      torque[jw].y += out[7][lane];
-      torque[jw].z += out[8][lane];
+      double *fj = &f[jw].x, *tj = &torque[jw].x;
+      store2(fj, load2(fj) - load2(o));
+      fj[2] -= o[2];
+      store2(tj, load2(tj) + load2(o + 6));
+      tj[2] += out_tjz[lane];
     }
-    if (vflag_either) {
+  }
+  if (vflag_either)    // (virial steps only: out of the loop above)
+    for (int lane = 0; lane < L::count; lane++) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
+      const int i = c[lane].i, jw = c[lane].jw;
       const double dx = close_dx_[c0 + lane], dy = close_dy_[c0 + lane], dz = close_dz_[c0 + lane];
+      const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][2];
       v_tally_tensor(i, jw >= 0 ? jw : c[lane].j, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));
     }
-  }
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
