@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "run/file_text.h"
 #include "run/log_parser.h"
@@ -32,14 +32,27 @@ std::optional<std::int64_t> last_logged_step(const fs::path& log) {
   return last;
 }
 
+// The step of a file named restart.<digits> (a std::regex cost more to build than the
+// whole listing; this runs for every finished point).
+std::optional<std::int64_t> restart_step(const std::string& file) {
+  constexpr std::string_view prefix = "restart.";
+  if (file.size() <= prefix.size() || file.compare(0, prefix.size(), prefix) != 0)
+    return std::nullopt;
+  if (file.size() - prefix.size() > 18) return std::nullopt;  // fits in int64
+  std::int64_t step = 0;
+  for (std::size_t k = prefix.size(); k < file.size(); ++k) {
+    if (file[k] < '0' || file[k] > '9') return std::nullopt;
+    step = 10 * step + (file[k] - '0');
+  }
+  return step;
+}
+
 std::vector<std::pair<std::int64_t, fs::path>> restart_files(const fs::path& dir) {
-  static const std::regex name(R"(restart\.([0-9]+))");
   std::vector<std::pair<std::int64_t, fs::path>> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    std::smatch m;
-    const std::string file = entry.path().filename().string();
-    if (std::regex_match(file, m, name)) files.emplace_back(std::stoll(m[1]), entry.path());
+    if (const auto step = restart_step(entry.path().filename().string()))
+      files.emplace_back(*step, entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
