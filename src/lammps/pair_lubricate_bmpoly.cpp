@@ -29,6 +29,15 @@ static_assert(sizeof(Triple) == 3 * sizeof(double), "Triple must alias a double[
 // can be read as an array of triples: one load less per access than a[j][k].
 template <class T> T *rows(double **a) { return a ? reinterpret_cast<T *>(a[0]) : nullptr; }
 
+// (x, y) of a row as one 128-bit operation: the same numbers as two scalar ones.
+typedef double Double2 __attribute__((vector_size(16)));
+RHEO_LUBRICATION_INLINE Double2 load2(const double *p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+RHEO_LUBRICATION_INLINE void store2(double *p, Double2 v) { std::memcpy(p, &v, sizeof v); }
+
 }  // namespace
 
 PairLubricateBmpoly::PairLubricateBmpoly(LAMMPS *lmp) : Pair(lmp)
@@ -341,6 +350,11 @@ template <> struct Lanes<double> {
   static double load(const double *p) { return *p; }
   static double broadcast(double v) { return v; }
   static void store(double *p, double v) { *p = v; }
+  // The row (x, y, z) of atom index(0) in base.
+  template <class I> static rheo::lubrication::Vec3 rows(const double *base, I index) {
+    const double *p = base + 3 * std::ptrdiff_t{index(0)};
+    return {p[0], p[1], p[2]};
+  }
   // Four numbers as one row of 4 per pair: row[0][k, k + 4).
   static void store_rows(double (*row)[8], int k, double a, double b, double c, double d) {
     row[0][k] = a;
@@ -355,13 +369,17 @@ template <> struct Lanes<double> {
 #if defined(RHEO_LUBRICATION_LANES)
 using rheo::lubrication::Double4;
 #if !defined(__clang__)
-// vsqrtpd (correctly rounded, as sqrtsd: the same numbers) and vmovmskpd, which generic
-// vectors do not reach (std::sqrt lane by lane also tests for errno). The builtins exist
+// vsqrtpd (correctly rounded, as sqrtsd: the same numbers), vmovmskpd and vinsertf128
+// from memory, which generic vectors do not reach (std::sqrt lane by lane also tests for errno). The builtins exist
 // only for AVX targets: declared so here, not always_inline (GCC refuses that into the
 // templates), and inlined into the AVX2 loops that call them.
 #pragma GCC push_options
 #pragma GCC target("avx2")
 inline Double4 sqrt_lanes(Double4 v) { return __builtin_ia32_sqrtpd256(v); }
+// (x, y) of two rows as one register: vmovupd and vinsertf128 from memory.
+inline Double4 two_rows(const double *lo, const double *hi) {
+  return __builtin_ia32_vinsertf128_pd256(__builtin_ia32_pd256_pd(load2(lo)), load2(hi), 1);
+}
 template <class M> inline int lane_bits(M mask) {
   return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask));
 }
@@ -369,6 +387,9 @@ template <class M> inline int lane_bits(M mask) {
 #else
 template <class M> RHEO_LUBRICATION_INLINE int lane_bits(M m) {
   return (m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8);
+}
+RHEO_LUBRICATION_INLINE Double4 two_rows(const double *lo, const double *hi) {
+  return Double4{lo[0], lo[1], hi[0], hi[1]};
 }
 #endif
 template <> struct Lanes<Double4> {
@@ -383,6 +404,10 @@ template <> struct Lanes<Double4> {
   }
   RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
   RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
+  // The rows (x, y, z) of atoms index(0..3) in base as x, y and z lanes: x and y of two
+  // atoms are one 256-bit register (two 128-bit loads), unpacked into x and y.
+  template <class I>
+  RHEO_LUBRICATION_INLINE static rheo::lubrication::Vec3T<Double4> rows(const double *base, I index);
   // Four vectors transposed, row[lane][k, k + 4) = (a, b, c, d)[lane].
   RHEO_LUBRICATION_INLINE static void store_rows(double (*row)[8], int k, Double4 a, Double4 b,
                                                  Double4 c, Double4 d);
@@ -446,16 +471,17 @@ RHEO_LUBRICATION_INLINE void Lanes<Double4>::store_rows(double (*row)[8], int k,
   store4(row[2] + k, RHEO_SHUFFLE(ab_lo, cd_lo, 2, 3, 6, 7));
   store4(row[3] + k, RHEO_SHUFFLE(ab_hi, cd_hi, 2, 3, 6, 7));
 }
+template <class I>
+RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(const double *base,
+                                                                               I index) {
+  const double *p0 = base + 3 * std::ptrdiff_t{index(0)}, *p1 = base + 3 * std::ptrdiff_t{index(1)};
+  const double *p2 = base + 3 * std::ptrdiff_t{index(2)}, *p3 = base + 3 * std::ptrdiff_t{index(3)};
+  const Double4 a = two_rows(p0, p2), b = two_rows(p1, p3);
+  return {RHEO_SHUFFLE(a, b, 0, 4, 2, 6), RHEO_SHUFFLE(a, b, 1, 5, 3, 7),
+          Double4{p0[2], p1[2], p2[2], p3[2]}};
+}
 #undef RHEO_SHUFFLE
 #endif
-// (x, y) of a row as one 128-bit operation: the same numbers as two scalar ones.
-typedef double Double2 __attribute__((vector_size(16)));
-RHEO_LUBRICATION_INLINE Double2 load2(const double *p) {
-  Double2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-RHEO_LUBRICATION_INLINE void store2(double *p, Double2 v) { std::memcpy(p, &v, sizeof v); }
 }  // namespace
 
 /* ----------------------------------------------------------------------
@@ -508,13 +534,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
   const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
   const R inverse_r = 1.0 / r;
   const Vec3T<R> n{d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
-  const Vec3T<R> du{RHEO_LANES(v[q.j].x) - RHEO_LANES(v[q.i].x),
-                    RHEO_LANES(v[q.j].y) - RHEO_LANES(v[q.i].y),
-                    RHEO_LANES(v[q.j].z) - RHEO_LANES(v[q.i].z)};
-  const Vec3T<R> omega_i{RHEO_LANES(omega[q.i].x), RHEO_LANES(omega[q.i].y),
-                         RHEO_LANES(omega[q.i].z)};
-  const Vec3T<R> omega_j{RHEO_LANES(omega[q.j].x), RHEO_LANES(omega[q.j].y),
-                         RHEO_LANES(omega[q.j].z)};
+  const auto at_i = [c](int lane) { return c[lane].i; };
+  const auto at_j = [c](int lane) { return c[lane].j; };
+  const Vec3T<R> du = L::rows(&v[0].x, at_j) - L::rows(&v[0].x, at_i);
+  const Vec3T<R> omega_i = L::rows(&omega[0].x, at_i), omega_j = L::rows(&omega[0].x, at_j);
 #undef RHEO_LANES
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
@@ -580,7 +603,6 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(i
 // is stored at nclose, which then moves past the kept ones only.
 __attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose)
 {
-  typedef long long Index4 __attribute__((vector_size(32)));
   const double *x = rows<const double>(atom->x);
   const double *reach_sq = type_reach_sq_.data();
   const Candidate *candidates = candidates_.data();
@@ -608,6 +630,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose
     const Double4 dx = __builtin_shufflevector(a, b, 0, 4, 2, 6);
     const Double4 dy = __builtin_shufflevector(a, b, 1, 5, 3, 7);
 #else
+    typedef long long Index4 __attribute__((vector_size(32)));
     const Double4 dx = __builtin_shuffle(a, b, Index4{0, 4, 2, 6});
     const Double4 dy = __builtin_shuffle(a, b, Index4{1, 5, 3, 7});
 #endif
@@ -617,7 +640,12 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose
     const Double4 reach = c[0].k == c[3].k    // runs of one type pair (sorted)
         ? Double4{r0, r0, r0, r0}
         : Double4{r0, reach_sq[c[2].k], reach_sq[c[1].k], reach_sq[c[3].k]};
-    const int kept = ~lane_bits(rsq >= reach);    // as the double loop's rejection
+    // As the double loop's rejection. (clang: the builtin here, in the AVX2 function.)
+#if defined(__clang__)
+    const int kept = ~__builtin_ia32_movmskpd256(reinterpret_cast<Double4>(rsq >= reach));
+#else
+    const int kept = ~lane_bits(rsq >= reach);
+#endif
 #pragma GCC unroll 4
     for (int lane = 0; lane < 4; lane++) {
       close[n] = c[lane];
@@ -804,14 +832,15 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlo
   const double *radius = atom->radius;
   const double *x0 = x_at_gathering_.data();
   const auto &g = flow.gradient;
-  const auto four = [](double s) { return Double4{s, s, s, s}; };
+#define RHEO_FOUR(s) Double4{s, s, s, s}    // (a lambda would be a non-AVX call for clang)
   const Vec3 &w = flow.omega_inf;
   const struct {
     Double4 g00, g01, g02, g11, g12, g22, lo_x, lo_y, lo_z, u_x, u_y, u_z, w_a, w_b, w_c;
-  } c4 = {four(g[0][0]), four(g[0][1]), four(g[0][2]), four(g[1][1]),  four(g[1][2]),
-          four(g[2][2]), four(flow.lo.x), four(flow.lo.y), four(flow.lo.z), four(flow.u_lo.x),
-          four(flow.u_lo.y), four(flow.u_lo.z), Double4{w.x, w.y, w.z, w.x},
+  } c4 = {RHEO_FOUR(g[0][0]), RHEO_FOUR(g[0][1]), RHEO_FOUR(g[0][2]), RHEO_FOUR(g[1][1]),  RHEO_FOUR(g[1][2]),
+          RHEO_FOUR(g[2][2]), RHEO_FOUR(flow.lo.x), RHEO_FOUR(flow.lo.y), RHEO_FOUR(flow.lo.z), RHEO_FOUR(flow.u_lo.x),
+          RHEO_FOUR(flow.u_lo.y), RHEO_FOUR(flow.u_lo.z), Double4{w.x, w.y, w.z, w.x},
           Double4{w.y, w.z, w.x, w.y}, Double4{w.z, w.x, w.y, w.z}};
+#undef RHEO_FOUR
   Double4 r2_max{};
   int i = 0;
   for (; i + 3 < atom->nlocal; i += 4) {
