@@ -275,7 +275,7 @@ void PairLubricateBmpoly::gather_candidates()
       // Tabulated prefactors when both radii are their types' (else k + ntypes_sq:
       // evaluated from their own radii).
       const bool tabulated = radius[i] == type_radius_[type[i]] && radius[j] == type_radius_[type[j]];
-      candidates_.push_back({i, j, jw, tabulated ? k : k + stride * stride});
+      candidates_.push_back({3 * i, 3 * j, jw >= 0 ? 3 * jw : -1, tabulated ? k : k + stride * stride});
     }
   }
   // Runs of one type pair (stable: within a run, the list's order).
@@ -350,9 +350,9 @@ template <> struct Lanes<double> {
   static double load(const double *p) { return *p; }
   static double broadcast(double v) { return v; }
   static void store(double *p, double v) { *p = v; }
-  // The row (x, y, z) of atom index(0) in base.
+  // The row (x, y, z) at offset index(0) of base.
   template <class I> static rheo::lubrication::Vec3 rows(const double *base, I index) {
-    const double *p = base + 3 * std::ptrdiff_t{index(0)};
+    const double *p = base + index(0);
     return {p[0], p[1], p[2]};
   }
   // Four numbers as one row of 4 per pair: row[0][k, k + 4).
@@ -404,7 +404,7 @@ template <> struct Lanes<Double4> {
   }
   RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
   RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
-  // The rows (x, y, z) of atoms index(0..3) in base as x, y and z lanes: x and y of two
+  // The rows (x, y, z) at offsets index(0..3) of base as x, y and z lanes: x and y of two
   // atoms are one 256-bit register (two 128-bit loads), unpacked into x and y.
   template <class I>
   RHEO_LUBRICATION_INLINE static rheo::lubrication::Vec3T<Double4> rows(const double *base, I index);
@@ -474,8 +474,8 @@ RHEO_LUBRICATION_INLINE void Lanes<Double4>::store_rows(double (*row)[8], int k,
 template <class I>
 RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(const double *base,
                                                                                I index) {
-  const double *p0 = base + 3 * std::ptrdiff_t{index(0)}, *p1 = base + 3 * std::ptrdiff_t{index(1)};
-  const double *p2 = base + 3 * std::ptrdiff_t{index(2)}, *p3 = base + 3 * std::ptrdiff_t{index(3)};
+  const double *p0 = base + index(0), *p1 = base + index(1);
+  const double *p2 = base + index(2), *p3 = base + index(3);
   const Double4 a = two_rows(p0, p2), b = two_rows(p1, p3);
   return {RHEO_SHUFFLE(a, b, 0, 4, 2, 6), RHEO_SHUFFLE(a, b, 1, 5, 3, 7),
           Double4{p0[2], p1[2], p2[2], p3[2]}};
@@ -495,10 +495,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
   const Candidate *c = close_.data() + c0;
-  const auto *v = rows<const Triple>(atom->v);
-  const auto *omega = rows<const Triple>(atom->omega);
-  auto *f = rows<Triple>(atom->f);
-  auto *torque = rows<Triple>(atom->torque);
+  const double *v = rows<const double>(atom->v);
+  const double *omega = rows<const double>(atom->omega);
+  double *f = rows<double>(atom->f);
+  double *torque = rows<double>(atom->torque);
   const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
 #define RHEO_PREFACTOR(name) \
@@ -525,7 +525,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
       const double g = L::get(gap, lane);
       if (g < 0) {
         // A pair split across ranks under newton off is seen by both: half each.
-        const double weight = c[lane].jw >= 0 ? 1.0 : 0.5;
+        const double weight = c[lane].jw3 >= 0 ? 1.0 : 0.5;
         pvector[0] -= weight * g;
         pvector[1] += weight;
       }
@@ -534,10 +534,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
   const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
   const R inverse_r = 1.0 / r;
   const Vec3T<R> n{d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
-  const auto at_i = [c](int lane) { return c[lane].i; };
-  const auto at_j = [c](int lane) { return c[lane].j; };
-  const Vec3T<R> du = L::rows(&v[0].x, at_j) - L::rows(&v[0].x, at_i);
-  const Vec3T<R> omega_i = L::rows(&omega[0].x, at_i), omega_j = L::rows(&omega[0].x, at_j);
+  const auto at_i = [c](int lane) { return c[lane].i3; };
+  const auto at_j = [c](int lane) { return c[lane].j3; };
+  const Vec3T<R> du = L::rows(v, at_j) - L::rows(v, at_i);
+  const Vec3T<R> omega_i = L::rows(omega, at_i), omega_j = L::rows(omega, at_j);
 #undef RHEO_LANES
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
@@ -551,15 +551,15 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
   L::store(out_tjz, loads.torque_j.z);
 #pragma GCC unroll 4
   for (int lane = 0; lane < L::count; lane++) {
-    const int i = c[lane].i, jw = c[lane].jw;
+    const int i3 = c[lane].i3, jw3 = c[lane].jw3;
     const double *o = out[lane];
-    double *fi = &f[i].x, *ti = &torque[i].x;
+    double *fi = f + i3, *ti = torque + i3;
     store2(fi, load2(fi) + load2(o));
     fi[2] += o[2];
     store2(ti, load2(ti) + load2(o + 3));
     ti[2] += o[5];
-    if (jw >= 0) {
-      double *fj = &f[jw].x, *tj = &torque[jw].x;
+    if (jw3 >= 0) {
+      double *fj = f + jw3, *tj = torque + jw3;
       store2(fj, load2(fj) - load2(o));
       fj[2] -= o[2];
       store2(tj, load2(tj) + load2(o + 6));
@@ -570,10 +570,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
     for (int lane = 0; lane < L::count; lane++) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
-      const int i = c[lane].i, jw = c[lane].jw;
+      const int i3 = c[lane].i3, jw3 = c[lane].jw3;
       const double dx = close_dx_[c0 + lane], dy = close_dy_[c0 + lane], dz = close_dz_[c0 + lane];
       const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][2];
-      v_tally_tensor(i, jw >= 0 ? jw : c[lane].j, atom->nlocal, force->newton_pair, -dx * fx,
+      v_tally_tensor(i3 / 3, (jw3 >= 0 ? jw3 : c[lane].j3) / 3, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));
     }
@@ -616,7 +616,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose
     double dz[4];
 #pragma GCC unroll 4
     for (int lane = 0; lane < 4; lane++) {
-      const double *xi = x + 3 * std::ptrdiff_t{c[lane].i}, *xj = x + 3 * std::ptrdiff_t{c[lane].j};
+      const double *xi = x + c[lane].i3, *xj = x + c[lane].j3;
       Double2 ai, aj;
       std::memcpy(&ai, xi, sizeof ai);
       std::memcpy(&aj, xj, sizeof aj);
@@ -674,7 +674,7 @@ __attribute__((noinline)) void PairLubricateBmpoly::own_radii_pair_loads(const C
   auto *f = rows<Triple>(atom->f);
   auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
-  const int i = c.i, j = c.j, jw = c.jw;
+  const int i = c.i3 / 3, j = c.j3 / 3, jw = c.jw3 >= 0 ? c.jw3 / 3 : -1;
   const double dx = x[j].x - x[i].x, dy = x[j].y - x[i].y, dz = x[j].z - x[i].z;    // i to j
   const double rsq = dx * dx + dy * dy + dz * dz;
   const double radius_sum = radius[i] + radius[j];
@@ -742,8 +742,8 @@ void PairLubricateBmpoly::compute_pair_terms()
 #endif
   for (; m < ntabulated; m++) {
     const Candidate &c = candidates[m];
-    const Triple &xi = x[c.i], &xj = x[c.j];
-    const double dx = xj.x - xi.x, dy = xj.y - xi.y, dz = xj.z - xi.z;
+    const double *xi = &x[0].x + c.i3, *xj = &x[0].x + c.j3;
+    const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
     if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
     close[nclose] = c;
     close_dx[nclose] = dx;

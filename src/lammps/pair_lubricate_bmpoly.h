@@ -60,10 +60,12 @@ class PairLubricateBmpoly : public Pair {
   // With newton off, a pair between an atom and the image of another atom owned by the
   // same rank is kept once, from the atom of smaller ID, and j's loads go to the owner
   // (the pair is otherwise evaluated twice, once from each side).
+  // Atoms are held as 3 x their index, the offset of their row in x, v, f, ... (one
+  // instruction less per access in the loops).
   struct Candidate {
-    int i;     // owned atom
-    int j;     // partner: owned or ghost index, whose position and velocities are used
-    int jw;    // atom receiving j's loads here (j, its owner, or -1: only i's loads)
+    int i3;     // owned atom
+    int j3;     // partner: owned or ghost, whose position and velocities are used
+    int jw3;    // atom receiving j's loads here (j, its owner, or -1: only i's loads)
     int k;     // type pair index, itype * (ntypes + 1) + jtype, + (ntypes + 1)^2 when
                // the radii were not their types' at the gathering (own prefactors)
   };
