@@ -193,13 +193,17 @@ ALTER TABLE runs ADD COLUMN origin TEXT;
 CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
 )sql";
 
-// A new database is created at the latest version in one script: the columns that later
-// versions ALTER into `runs` are in its CREATE TABLE (same names, types and order as the
+// The version new_database_schema() creates. Migrations appended later are applied to a
+// new file after it, in the same transaction, like to any older file.
+constexpr int kNewDatabaseVersion = 3;
+
+// A new database is created at version kNewDatabaseVersion in one script: the columns
+// that versions 2-3 ALTER into `runs` are in its CREATE TABLE (same names, types and order as the
 // ALTERs give). Each ALTER TABLE re-parses and re-checks the whole schema; the two of
 // version 3 cost more than creating all of version 1 (new task databases and main
-// databases are created on the path of every first point). A new version's migration
-// must be added here too (both paths give the same tables, columns, indexes and views:
-// PRAGMA table_info/index_list compared when this was written).
+// databases are created on the path of every first point). Both paths give the same
+// tables, columns, indexes, foreign keys and views (PRAGMA table_info/index_list/
+// index_info/foreign_key_list compared when this was written).
 constexpr std::string_view kSchemaNewRunsColumns = R"sql(,
   heartbeat_at    TEXT,
   origin          TEXT)sql";
@@ -264,13 +268,12 @@ void migrate(sqlite::Connection& db) {
   sqlite::Transaction transaction(db);
   // Re-check under the write lock: another process may have migrated meanwhile.
   const auto version = check_compatible(db);
-  if (version == 0) {  // a new file: the latest schema at once
+  if (version == 0) {  // a new file: versions 1..kNewDatabaseVersion in one script
     db.exec(new_database_schema());
     db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
-    db.exec("PRAGMA user_version = " + std::to_string(latest_schema_version()));
-    transaction.commit();
-    return;
+    db.exec("PRAGMA user_version = " + std::to_string(kNewDatabaseVersion));
   }
+  // Later migrations (a new file too, for those appended after new_database_schema).
   for (const Migration& migration : schema_migrations()) {
     if (pragma_int(db, "user_version") >= migration.version) continue;
     db.exec(migration.sql);

@@ -20,8 +20,8 @@ inline constexpr std::int32_t kApplicationId = 0x72686563;
 
 const std::vector<Migration>& schema_migrations();
 int latest_schema_version();
-// The latest schema as one script, for a new file (what the migrations give, without
-// their ALTER TABLEs).
+// Versions 1-3 as one script, for a new file (what those migrations give, without their
+// ALTER TABLEs).
 const std::string& new_database_schema();
 
 // A database this build cannot use: written by a newer version, or not by rheo-campaign.
@@ -36,7 +36,7 @@ class IncompatibleDatabase : public std::runtime_error {
 std::int64_t check_compatible(sqlite::Connection& db, const std::string& schema = "main");
 
 // check_compatible, then the migrations the database lacks, in one transaction; a new
-// (empty) file gets the latest schema in one script (new_database_schema).
+// (empty) file gets versions 1-3 in one script (new_database_schema), then any later ones.
 void migrate(sqlite::Connection& db);
 
 }  // namespace rheo
