@@ -71,10 +71,10 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   // one dt for both; campaigns/seed.json sets creation_timestep to match), so that points
   // differing only in their shear timestep start from the same packing.
   const double small_mass = s.density * 4.0 / 3.0 * kPi * std::pow(a, 3);
-  s.create_stability_timestep = contact_time(small_mass / 2, s.k_n) * kContactStabilityFraction;
-  s.create_timestep = point.creation_timestep
-                          ? *point.creation_timestep
-                          : contact_time(small_mass / 2, s.k_n) * kCreationContactFraction;
+  const double small_pair_contact = contact_time(small_mass / 2, s.k_n);
+  s.create_stability_timestep = small_pair_contact * kContactStabilityFraction;
+  s.create_timestep = point.creation_timestep ? *point.creation_timestep
+                                              : small_pair_contact * kCreationContactFraction;
   s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
   s.create_thermo_every = std::max<std::int64_t>(
       1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));
