@@ -64,14 +64,14 @@ typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
 template <class R> RHEO_LUBRICATION_INLINE R log_of_reduced(R m, R k) {
   const R s = (m - 1.0) / (m + 1.0);    // m - 1 is exact
   const R z = s * s;
-  R p = z * (1.0 / 17) + 1.0 / 15;
-  p = p * z + 1.0 / 13;
-  p = p * z + 1.0 / 11;
-  p = p * z + 1.0 / 9;
-  p = p * z + 1.0 / 7;
-  p = p * z + 1.0 / 5;
-  p = p * z + 1.0 / 3;
-  p = p * z + 1.0;
+  // Estrin's scheme (pairs of terms, then z^2 and z^4), not Horner's: the eight
+  // dependent multiply-adds were the pair loop's longest latency chain.
+  const R z2 = z * z;
+  const R z4 = z2 * z2;
+  const R q0 = z * (1.0 / 3) + 1.0, q1 = z * (1.0 / 7) + 1.0 / 5;
+  const R q2 = z * (1.0 / 11) + 1.0 / 9, q3 = z * (1.0 / 15) + 1.0 / 13;
+  const R r0 = z2 * q1 + q0, r1 = z2 * q3 + q2;
+  const R p = z4 * (z4 * (1.0 / 17) + r1) + r0;
   constexpr double ln2 = 0.693147180559945309417;
   return k * ln2 + (s + s) * p;
 }
