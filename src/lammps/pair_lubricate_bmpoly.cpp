@@ -492,13 +492,22 @@ RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(c
 template <class R, bool one_type_pair>
 RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 {
+  CloseStage<R> s;
+  if (!close_pair_stage<R, one_type_pair>(c0, s)) {
+    // Within reach by rsq but not by the gap (rounding at the boundary): zero resistance.
+    if (Lanes<R>::count > 1)
+      for (int lane = 0; lane < Lanes<R>::count; lane++) close_pair_loads<double, false>(c0 + lane);
+    return;
+  }
+  close_pair_apply<R>(c0, s);
+}
+
+template <class R, bool one_type_pair>
+RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_stage(int c0, CloseStage<R> &s)
+{
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
   const Candidate *c = close_.data() + c0;
-  const double *v = rows<const double>(atom->v);
-  const double *omega = rows<const double>(atom->omega);
-  double *f = rows<double>(atom->f);
-  double *torque = rows<double>(atom->torque);
   const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
 #define RHEO_PREFACTOR(name) \
@@ -514,12 +523,25 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
       RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
 #undef RHEO_PREFACTOR
   const R gap = r - 2.0 * p.half_radius_sum;
-  if (!L::all_below(gap, lub_.h_cut)) {
-    // Within reach by rsq but not by the gap (rounding at the boundary): zero resistance.
-    if (L::count > 1)
-      for (int lane = 0; lane < L::count; lane++) close_pair_loads<double, false>(c0 + lane);
-    return;
-  }
+  if (!L::all_below(gap, lub_.h_cut)) return false;
+  s.gap = gap;
+  s.resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
+  const R inverse_r = 1.0 / r;
+  s.n = {d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
+  return true;
+}
+
+template <class R>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const CloseStage<R> &s)
+{
+  using L = Lanes<R>;
+  using rheo::lubrication::Vec3T;
+  const Candidate *c = close_.data() + c0;
+  const double *v = rows<const double>(atom->v);
+  const double *omega = rows<const double>(atom->omega);
+  double *f = rows<double>(atom->f);
+  double *torque = rows<double>(atom->torque);
+  const R gap = s.gap;
   if (eflag_global)
     for (int lane = 0; lane < L::count; lane++) {
       const double g = L::get(gap, lane);
@@ -531,9 +553,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
       }
     }
 
-  const auto resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
-  const R inverse_r = 1.0 / r;
-  const Vec3T<R> n{d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
+  const auto &resistance = s.resistance;
+  const Vec3T<R> n = s.n;
   const auto at_i = [c](int lane) { return c[lane].i3; };
   const auto at_j = [c](int lane) { return c[lane].j3; };
   const Vec3T<R> du = L::rows(v, at_j) - L::rows(v, at_i);
@@ -586,13 +607,28 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int nclose)
 {
   const Candidate *close = close_.data();
-  int c = 0;
-  for (; c + 3 < nclose; c += 4)
-    if (close[c].k == close[c + 3].k)
-      close_pair_loads<Double4, true>(c);
-    else
-      close_pair_loads<Double4, false>(c);
-  return c;
+  // Blocks of up to 16 groups of four: the stages of a block first (independent chains
+  // of square root, divisions and log, overlapped by the CPU), then their loads in order.
+  constexpr int block = 16;
+  CloseStage<Double4> stage[block];
+  bool staged[block];
+  const int ngroups = nclose / 4;
+  for (int g0 = 0; g0 < ngroups; g0 += block) {
+    const int nb = ngroups - g0 < block ? ngroups - g0 : block;
+    for (int b = 0; b < nb; b++) {
+      const int c = 4 * (g0 + b);
+      staged[b] = close[c].k == close[c + 3].k ? close_pair_stage<Double4, true>(c, stage[b])
+                                               : close_pair_stage<Double4, false>(c, stage[b]);
+    }
+    for (int b = 0; b < nb; b++) {
+      const int c = 4 * (g0 + b);
+      if (staged[b])
+        close_pair_apply<Double4>(c, stage[b]);
+      else    // as close_pair_loads: some lane not within h_cut by the gap
+        for (int lane = 0; lane < 4; lane++) close_pair_loads<double, false>(c + lane);
+    }
+  }
+  return 4 * ngroups;
 }
 #endif
 

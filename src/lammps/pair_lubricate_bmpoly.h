@@ -93,6 +93,17 @@ class PairLubricateBmpoly : public Pair {
   void allocate();
   void compute_pair_terms();
   template <class R, bool one_type_pair> void close_pair_loads(int c);
+  // close_pair_loads in two halves: the gap-dependent part (square root, divisions, log:
+  // one long dependency chain), false if some lane is not within h_cut; then the loads.
+  // The AVX2 loop runs the first over a block of pairs before the second, so that the
+  // chains of different pairs overlap.
+  template <class R> struct CloseStage {
+    rheo::lubrication::PairResistanceT<R> resistance;
+    rheo::lubrication::Vec3T<R> n;
+    R gap;
+  };
+  template <class R, bool one_type_pair> bool close_pair_stage(int c, CloseStage<R> &s);
+  template <class R> void close_pair_apply(int c, const CloseStage<R> &s);
   int close_pair_loads_avx2(int nclose);
   int filter_avx2(int &nclose);
   void own_radii_pair_loads(const Candidate &c);
