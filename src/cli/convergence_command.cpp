@@ -15,7 +15,6 @@
 #include <filesystem>
 #include <fstream>
 #include <utility>
-#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -45,11 +44,8 @@ struct Rung {
   std::string label;  // e.g. "dt = 0.0227 m/X_A"
   DimensionlessPoint point;
   std::string hash;
-  // filled from the database
-  bool done = false;
-  double eta_r = NAN, eta_r_err = NAN, wall = NAN, strain = NAN;
-  double error = NAN, error_err = NAN, cost = NAN;
-  bool pareto = false;
+  // From the database, then judged by assess_convergence (error, reference, pareto).
+  analysis::ConvergenceRow result;
 };
 
 // Lubrication relaxation time m_eff/X_A(h_min) of the point (the timestep unit).
@@ -160,14 +156,16 @@ int convergence_command(const ConvergenceArgs& args) {
     if (summary.interrupted) return 130;
   }
 
-  for (auto& r : rungs) {
+  for (auto& rung : rungs) {
+    analysis::ConvergenceRow& r = rung.result;
+    r.axis = rung.axis;
     const auto q = run_read_only_query(
         args.db_path,
         fmt::format("SELECT r.eta_r, r.eta_r_err, r.wall_seconds, r.strain, r.status, "
                     "json_extract(p.analysis_json, '$.creation.wall_seconds') "
                     "FROM results r LEFT JOIN point_results p ON p.run_id = r.run_id "
                     "WHERE r.point_hash = '{}' LIMIT 1",
-                    r.hash));
+                    rung.hash));
     if (q.rows.empty()) continue;
     const auto& row = q.rows.front();
     r.done = std::holds_alternative<std::string>(row[4]) &&
@@ -177,44 +175,26 @@ int convergence_command(const ConvergenceArgs& args) {
     // Cost of the shear run alone: the creation stage is the same for every rung that
     // shares a packing, and would dominate a short ladder.
     const double creation = number(row[5]);
-    r.wall = number(row[2]) - (std::isfinite(creation) ? creation : 0.0);
-    r.strain = number(row[3]);
-    r.cost = r.wall / r.strain;
+    r.cost = (number(row[2]) - (std::isfinite(creation) ? creation : 0.0)) / number(row[3]);
   }
   // Errors against each axis's finest rung, Pareto front, recommendation: pure, in
   // analysis/convergence_report.h.
   std::vector<analysis::ConvergenceRow> rows;
-  for (const auto& r : rungs) {
-    analysis::ConvergenceRow row;
-    row.axis = r.axis;
-    row.done = r.done;
-    row.eta_r = r.eta_r;
-    row.eta_r_err = r.eta_r_err;
-    row.cost = r.cost;
-    rows.push_back(row);
-  }
+  for (const auto& r : rungs) rows.push_back(r.result);
   const analysis::ConvergenceReport report = analysis::assess_convergence(rows, args.tolerance);
-  for (std::size_t k = 0; k < rungs.size(); ++k) {
-    rungs[k].error = report.rows[k].error;
-    rungs[k].error_err = report.rows[k].error_err;
-    rungs[k].pareto = report.rows[k].pareto;
-  }
-  auto is_reference = [&](const Rung& r) {
-    return report.rows[static_cast<std::size_t>(&r - rungs.data())].reference;
-  };
+  for (std::size_t k = 0; k < rungs.size(); ++k) rungs[k].result = report.rows[k];
+  auto is_reference = [](const Rung& r) { return r.result.reference; };
   const Rung* best = report.recommended >= 0 ? &rungs[report.recommended] : nullptr;
-  const Rung& base_rung = rungs.front();
-  const Rung& ref = base_rung;  // for the headline below
   fmt::print("\nconvergence of point {} (phi = {:g}, mu = {:g}); each axis against its "
              "finest rung (marked ref); the base row shows its largest error\n",
-             ref.hash, chosen->phi, chosen->mu);
+             rungs.front().hash, chosen->phi, chosen->mu);
   fmt::print("{:<18} {:<26} {:>10} {:>9} {:>9} {:>9} {:>11} {}\n", "axis", "setting",
              "dt", "eta_r", "+-", "error", "+-", "s/strain");
   for (const auto& r : rungs) {
     const double dt = map_to_lammps(r.point).timestep;
     fmt::print("{:<18} {:<26} {:>10.3g} {:>9.4g} {:>9.2g} {:>+9.3f} {:>11.3f} {:.1f}{}{}\n",
-               r.axis, r.label, dt, r.eta_r, r.eta_r_err, r.error, r.error_err, r.cost,
-               r.pareto ? "  pareto" : (is_reference(r) ? "  ref" : ""),
+               r.axis, r.label, dt, r.result.eta_r, r.result.eta_r_err, r.result.error, r.result.error_err, r.result.cost,
+               r.result.pareto ? "  pareto" : (is_reference(r) ? "  ref" : ""),
                &r == best ? "  <- recommended" : "");
   }
   for (const auto& e : report.base_errors)
@@ -223,26 +203,23 @@ int convergence_command(const ConvergenceArgs& args) {
   if (best)
     fmt::print("recommended: {} ({}), |error| {:.3f} <= tolerance {:.3f} or 2 sigma, "
                "{:.1f} s per strain unit\n",
-               best->label, best->hash, std::abs(best->error), args.tolerance, best->cost);
+               best->label, best->hash, std::abs(best->result.error), args.tolerance, best->result.cost);
   else
     fmt::print("no setting is within the tolerance {:.3f} of the reference\n", args.tolerance);
 
   if (!args.plot.empty()) {
     analysis::GnuplotFigure figure(args.plot);
     std::string all, front, rec;
+    std::vector<std::pair<double, double>> front_points;  // drawn as a line: by cost
     for (const auto& r : rungs) {
-      if (is_reference(r) || !std::isfinite(r.error)) continue;
-      const double e = std::max(std::abs(r.error), 1e-4);
-      all += fmt::format("{} {} {} \"{}\"\n", r.cost, e, r.error_err, r.label);
-      if (r.pareto) front += fmt::format("{} {}\n", r.cost, e);
-      if (&r == best) rec += fmt::format("{} {}\n", r.cost, e);
+      if (is_reference(r) || !std::isfinite(r.result.error)) continue;
+      const double e = std::max(std::abs(r.result.error), 1e-4);
+      all += fmt::format("{} {} {} \"{}\"\n", r.result.cost, e, r.result.error_err, r.label);
+      if (r.result.pareto) front_points.emplace_back(r.result.cost, e);
+      if (&r == best) rec += fmt::format("{} {}\n", r.result.cost, e);
     }
-    std::vector<std::pair<double, double>> f;
-    std::istringstream in(front);
-    for (double x, y; in >> x >> y;) f.emplace_back(x, y);
-    std::sort(f.begin(), f.end());
-    front.clear();
-    for (const auto& [x, y] : f) front += fmt::format("{} {}\n", x, y);
+    std::sort(front_points.begin(), front_points.end());
+    for (const auto& [x, y] : front_points) front += fmt::format("{} {}\n", x, y);
     if (all.empty()) all = "1 1 0 \"none\"\n";
     if (front.empty()) front = "1 1\n";
     if (rec.empty()) rec = "1 1\n";

@@ -303,7 +303,6 @@ std::string with_error(const analysis::MeanWithError& v, int digits = 4) {
   if (!std::isfinite(v.mean)) return "-";
   return analysis::format_with_error(v.mean, v.std_error, digits);
 }
-std::string plain(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : "-"; }
 
 std::string aligned(const std::vector<std::vector<std::string>>& table,
                     const std::vector<bool>& left) {
