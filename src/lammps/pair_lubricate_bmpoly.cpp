@@ -563,12 +563,14 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
   // Applied pair after pair, as a loop over the pairs would, from the loads transposed
-  // into one row per pair (fx fy fz tix | tiy tiz tjx tjy, and tjz), so that x and y of
-  // each update are one 128-bit operation.
+  // into one row per pair (fx fy tix tiy | tjx tjy fz tiz, and tjz), so that x and y of
+  // each update are one 128-bit operation. No 128-bit read spans the two 256-bit halves
+  // written by store_rows: such a read cannot be forwarded from the stores and waits for
+  // them to reach the cache (it was the loop's hottest instruction).
   alignas(32) double out[L::count][8];
   alignas(32) double out_tjz[L::count];
-  L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.force_i.z, loads.torque_i.x);
-  L::store_rows(out, 4, loads.torque_i.y, loads.torque_i.z, loads.torque_j.x, loads.torque_j.y);
+  L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.torque_i.x, loads.torque_i.y);
+  L::store_rows(out, 4, loads.torque_j.x, loads.torque_j.y, loads.force_i.z, loads.torque_i.z);
   L::store(out_tjz, loads.torque_j.z);
 #pragma GCC unroll 4
   for (int lane = 0; lane < L::count; lane++) {
@@ -576,14 +578,14 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
     const double *o = out[lane];
     double *fi = f + i3, *ti = torque + i3;
     store2(fi, load2(fi) + load2(o));
-    fi[2] += o[2];
-    store2(ti, load2(ti) + load2(o + 3));
-    ti[2] += o[5];
+    fi[2] += o[6];
+    store2(ti, load2(ti) + load2(o + 2));
+    ti[2] += o[7];
     if (jw3 >= 0) {
       double *fj = f + jw3, *tj = torque + jw3;
       store2(fj, load2(fj) - load2(o));
-      fj[2] -= o[2];
-      store2(tj, load2(tj) + load2(o + 6));
+      fj[2] -= o[6];
+      store2(tj, load2(tj) + load2(o + 4));
       tj[2] += out_tjz[lane];
     }
   }
@@ -593,7 +595,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const int i3 = c[lane].i3, jw3 = c[lane].jw3;
       const double dx = close_dx_[c0 + lane], dy = close_dy_[c0 + lane], dz = close_dz_[c0 + lane];
-      const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][2];
+      const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][6];
       v_tally_tensor(i3 / 3, (jw3 >= 0 ? jw3 : c[lane].j3) / 3, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));
