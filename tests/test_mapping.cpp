@@ -25,7 +25,8 @@ DimensionlessPoint seed_point() {
   p.phi = 0.5;
   p.strain = 3;
   p.timestep = 1e-4;
-  p.creation_timestep = 1e-4;  // the seed's in.create uses the run's dt
+  p.creation_timestep = 1e-4;  // the seed's in.create uses the run's dt ...
+  p.creation_time = 100;       // ... for 1e6 steps
   p.seed = 123456;
   return p;
 }
@@ -169,19 +170,23 @@ TEST(AutoTimestep, SqueezeResistanceMatchesReferenceTable) {
 }
 
 TEST(AutoTimestep, LubricationBoundForTheSeed) {
-  // Seed parameters (eta_f = 0.1): 0.4 m_eff / X_A of the 1-1 pair = 0.4 * 2.0944 / 474.17
-  // = 1.7668e-3 -> 1.76e-3, just below t_c / 25 = pi sqrt(2.0944 / 1e4) / 25 = 1.8186e-3:
-  // 17.6 x the seed's 1e-4.
+  // Seed parameters (eta_f = 0.1): 0.6 m_eff / X_A of the 1-1 pair = 0.6 * 2.0944 / 474.17
+  // = 2.6502e-3 is above t_c / 25 = pi sqrt(2.0944 / 1e4) / 25 = 1.8186e-3 -> 1.81e-3:
+  // the contact binds, 18.1 x the seed's 1e-4.
   DimensionlessPoint p = seed_point();
   p.timestep.reset();
   p.creation_timestep.reset();
+  p.creation_time.reset();
   const LammpsSettings s = map_to_lammps(p);
-  EXPECT_NEAR(s.timestep, 1.76e-3, 1e-15);
-  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00176");
+  EXPECT_NEAR(s.timestep, 1.81e-3, 1e-15);
+  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00181");
   // "auto" creation resolves only the small-small contact: pi sqrt(2.0944 / 1e4) / 50.
   EXPECT_NEAR(s.create_timestep, 9.0930e-4, 1e-8);
-  EXPECT_EQ(s.create_steps, 109974);                // 100 / 9.0930e-4
-  EXPECT_EQ(s.run_steps, 1704545);                  // 3 / (1e-3 * 1.76e-3)
+  // ... for 10 relaxation times 2 m / (6 pi eta_f a) of the large sphere: 10 * 2 *
+  // 11.4940 / 2.63894 = 87.111 time units.
+  EXPECT_NEAR(s.create_duration, 87.1111, 1e-4);
+  EXPECT_EQ(s.create_steps, 95800);                 // 87.111 / 9.0930e-4
+  EXPECT_EQ(s.run_steps, 1657459);                  // 3 / (1e-3 * 1.81e-3)
   // Stability limit: min(0.8 * 4.4170e-3 = 3.5336e-3, t_c / 12.5 = 3.6372e-3).
   EXPECT_NEAR(s.stability_timestep, 3.5336e-3, 1e-7);
 }
@@ -196,28 +201,32 @@ TEST(AutoTimestep, ContactBoundWhenFluidIsThin) {
 }
 
 TEST(AutoTimestep, LubricationBoundForTheDemo) {
-  // eta_f = 0.5: 0.4 * 2.0944 / 2370.84 = 3.5336e-4 -> 3.53e-4.
+  // eta_f = 0.5: 0.6 * 2.0944 / 2370.84 = 5.3004e-4 -> 5.30e-4.
   DimensionlessPoint p = seed_point();
   p.stiffness_number = 1e-4;
   p.stokes_number = 0.02;
   p.strain = 2;
   p.timestep.reset();
   p.creation_timestep.reset();
+  p.creation_time.reset();
   const LammpsSettings s = map_to_lammps(p);
-  EXPECT_NEAR(s.timestep, 3.53e-4, 1e-16);
-  EXPECT_EQ(s.run_steps, 566572);  // 2 / (0.01 * 3.53e-4)
-  EXPECT_EQ(s.create_steps, 109974);  // contact-bound creation, independent of eta_f
+  EXPECT_NEAR(s.timestep, 5.30e-4, 1e-16);
+  EXPECT_EQ(s.run_steps, 377358);  // 2 / (0.01 * 5.30e-4)
+  // The creation relaxes for 10 * 2 m / (6 pi eta_f a) of the large sphere = 17.42 time
+  // units, at the contact-bound t_c / 50 = 9.0930e-4 (independent of eta_f).
+  EXPECT_NEAR(s.create_duration, 17.4222, 1e-4);
+  EXPECT_EQ(s.create_steps, 19160);
   EXPECT_NEAR(s.stability_timestep, 0.8 * 2.0944 / 2370.84, 1e-7);
 }
 
 TEST(AutoTimestep, DragBoundWhenTheFluidIsViscous) {
-  // Stokes number 1e-4 with stiffness 1e-5: eta_f = 10; lubrication 0.4 * 2.0944 / 47417
-  // = 1.7668e-5, drag 0.1 * 4.18879 / (6 pi 10) = 2.22e-3: lubrication still binds.
+  // Stokes number 1e-4 with stiffness 1e-5: eta_f = 10; lubrication 0.6 * 2.0944 / 47417
+  // = 2.6502e-5, drag 0.1 * 4.18879 / (6 pi 10) = 2.22e-3: lubrication still binds.
   TimestepScales scales;
   scales.fluid_viscosity = 10;
   const TimeScales t = time_scales(scales);
   EXPECT_NEAR(t.drag, 4.18879 / (6 * kPi * 10), 1e-6);
-  EXPECT_NEAR(auto_timestep(scales), 1.76e-5, 1e-18);
+  EXPECT_NEAR(auto_timestep(scales), 2.65e-5, 1e-18);
 }
 
 TEST(AutoTimestep, ScalesWithTheGapFloor) {
@@ -238,6 +247,7 @@ TEST(CreationTimestep, DoesNotFollowTheShearTimestep) {
   // benchmarks compare paired trajectories.
   DimensionlessPoint p = seed_point();
   p.creation_timestep.reset();
+  p.creation_time.reset();
   DimensionlessPoint q = p;
   q.timestep = 5e-5;
   const LammpsSettings a = map_to_lammps(p), b = map_to_lammps(q);
@@ -247,6 +257,40 @@ TEST(CreationTimestep, DoesNotFollowTheShearTimestep) {
   EXPECT_NE(a.run_steps, b.run_steps);
   // The limit of an explicit creation step is the contact limit t_c / 12.5 of the small pair.
   EXPECT_NEAR(a.create_stability_timestep, 4 * a.create_timestep, 1e-12);
+}
+
+TEST(CreationDuration, TenContactRelaxationTimesAtMostTheSeeds) {
+  DimensionlessPoint p = seed_point();
+  p.creation_timestep.reset();
+  // The seed's own 100 time units when asked for (campaigns/seed.json does).
+  p.creation_time = 100;
+  EXPECT_EQ(map_to_lammps(p).create_steps, 109974);  // 100 / 9.0930e-4
+  p.creation_time.reset();
+  // Thin fluid (Stokes number 10, eta_f = 1e-4): 10 relaxation times would be 8.7e4 time
+  // units; the seed's 100 is the cap.
+  p.stokes_number = 10;
+  EXPECT_DOUBLE_EQ(map_to_lammps(p).create_duration, 100);
+  // Compression (phi > 0.5) over the same duration, then half of it at fixed volume.
+  p = seed_point();
+  p.creation_timestep.reset();
+  p.creation_time.reset();
+  p.phi = 0.6;
+  const LammpsSettings s = map_to_lammps(p);
+  EXPECT_EQ(s.create_steps, 95800);
+  EXPECT_EQ(s.compress_steps, 95800);
+  EXPECT_EQ(s.settle_steps, 47900);
+}
+
+TEST(CreationDuration, DampedContactRelaxationTime) {
+  // m x'' + c x' + k x = 0. Underdamped: amplitude ~ exp(-c t / 2m).
+  EXPECT_DOUBLE_EQ(damped_contact_relaxation_time(2, 1, 1), 4.0);
+  // Critically damped (c^2 = 4 m k): both roots -c / 2m.
+  EXPECT_DOUBLE_EQ(damped_contact_relaxation_time(1, 2, 1), 1.0);
+  // Overdamped: the slow root (c - sqrt(c^2 - 4 m k)) / 2m = (10 - sqrt(96)) / 2, which tends
+  // to k / c (here 0.1: time 9.899 against c / k = 10).
+  EXPECT_NEAR(damped_contact_relaxation_time(1, 10, 1), 2 / (10 - std::sqrt(96.0)), 1e-12);
+  // No drag: no relaxation.
+  EXPECT_TRUE(std::isinf(damped_contact_relaxation_time(1, 0, 1)));
 }
 
 }  // namespace rheo

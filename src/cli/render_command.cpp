@@ -31,6 +31,9 @@ nlohmann::ordered_json settings_json(const LammpsSettings& s) {
   j["timestep"] = s.timestep;
   j["stability_timestep"] = s.stability_timestep;
   j["create_timestep"] = s.create_timestep;
+  j["creation_relaxation_time"] = s.creation_relaxation_time;
+  j["create_duration"] = s.create_duration;
+  j["create_steps"] = s.create_steps + s.compress_steps + s.settle_steps;
   j["run_steps"] = s.run_steps;
   j["thermo_every"] = s.thermo_every;
   return j;

@@ -33,13 +33,22 @@ double contact_time(double reduced_mass, double k_n) {
   return kPi * std::sqrt(reduced_mass / k_n);
 }
 
+double damped_contact_relaxation_time(double mass, double drag, double k) {
+  const double discriminant = drag * drag - 4 * mass * k;
+  if (!(drag > 0)) return INFINITY;
+  if (discriminant <= 0) return 2 * mass / drag;
+  return 2 * mass / (drag - std::sqrt(discriminant));
+}
+
 TimeScales time_scales(const TimestepScales& scales) {
   const double radii[2] = {scales.radius_small, scales.radius_large};
-  TimeScales t{INFINITY, INFINITY, INFINITY};
+  TimeScales t{INFINITY, INFINITY, INFINITY, 0};
   for (int i = 0; i < 2; ++i) {
     const double m_i = sphere_mass(radii[i], scales.density);
-    if (scales.fluid_viscosity > 0)
-      t.drag = std::min(t.drag, m_i / (6 * kPi * scales.fluid_viscosity * radii[i]));
+    const double drag_i = 6 * kPi * scales.fluid_viscosity * radii[i];
+    if (scales.fluid_viscosity > 0) t.drag = std::min(t.drag, m_i / drag_i);
+    t.creation_relaxation =
+        std::max(t.creation_relaxation, damped_contact_relaxation_time(m_i, drag_i, scales.k_n));
     for (int j = i; j < 2; ++j) {
       const double m_j = sphere_mass(radii[j], scales.density);
       const double reduced_mass = m_i * m_j / (m_i + m_j);

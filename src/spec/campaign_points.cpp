@@ -129,9 +129,11 @@ void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                                  settings.create_stability_timestep));
   }
   if (settings.create_steps > kMaxInt32) {
-    throw InputError(field("creation_timestep"),
-                     point.creation_timestep ? fmt::format("{}", *point.creation_timestep)
-                                             : "\"auto\"",
+    // Blame the key that was set: an explicit creation_time, else the timestep.
+    const bool long_time = point.creation_time.has_value();
+    const auto& value = long_time ? point.creation_time : point.creation_timestep;
+    throw InputError(field(long_time ? "creation_time" : "creation_timestep"),
+                     value ? fmt::format("{}", *value) : "\"auto\"",
                      fmt::format("the creation stage needs {} steps, more than LAMMPS's "
                                  "{} per run",
                                  settings.create_steps, kMaxInt32));

@@ -21,6 +21,9 @@ struct DimensionlessPoint {
   // Timestep of the creation stage; empty = "auto" (t_c / 50 of the small pair), whatever
   // the shear timestep: points that differ only in `timestep` then shear the same packing.
   std::optional<double> creation_timestep;
+  // Time units of the creation's relaxation (and compression); empty = "auto" (10 slowest
+  // contact relaxation times with drag, at most the seed's 100).
+  std::optional<double> creation_time;
   std::int64_t seed = 123456;   // RNG seed of the packing (seed, seed + 1 for the types)
   int replica = 0;              // replica index; replicas use distinct seeds
   std::int64_t dump_every = 0;  // particle dump interval in steps; 0 = no dump files

@@ -75,15 +75,20 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   s.create_stability_timestep = small_pair_contact * kContactStabilityFraction;
   s.create_timestep = point.creation_timestep ? *point.creation_timestep
                                               : small_pair_contact * kCreationContactFraction;
-  s.create_steps = saturating_round(kCreateDuration / s.create_timestep);
+  s.creation_relaxation_time = times.creation_relaxation;
+  s.create_duration = point.creation_time
+                          ? *point.creation_time
+                          : std::min(kMaxCreateDuration,
+                                     kCreateRelaxationTimes * times.creation_relaxation);
+  s.create_steps = saturating_round(s.create_duration / s.create_timestep);
   s.create_thermo_every = std::max<std::int64_t>(
       1, saturating_round(static_cast<double>(s.create_steps) / kCreateThermoLines));
 
   s.create_box_length = s.box_length;
   if (point.phi > kCompressAbovePhi) {
     s.create_box_length = std::cbrt(static_cast<double>(n) * pair_volume / kCreatePhi);
-    s.compress_steps = saturating_round(kCompressDuration / s.create_timestep);
-    s.settle_steps = saturating_round(kSettleDuration / s.create_timestep);
+    s.compress_steps = saturating_round(s.create_duration / s.create_timestep);
+    s.settle_steps = saturating_round(kSettleFraction * s.create_duration / s.create_timestep);
   }
 
   const double strain_per_step = s.shear_rate * s.timestep;

@@ -7,8 +7,13 @@
 
 namespace rheo {
 
-// Duration of the creation stage in LAMMPS time units (the seed's 1e6 steps of 1e-4).
-inline constexpr double kCreateDuration = 100.0;
+// Duration of the creation's relaxation ("auto" creation_time): this many slowest
+// relaxation times of a contact with drag (TimeScales::creation_relaxation), at most the
+// seed's 100 time units (1e6 steps of 1e-4). Measured in docs/numerics.md ("Packing
+// creation", phi = 0.4-0.64): 2.3 of them leave overlaps above kMaxCreationOverlap at
+// phi = 0.64, 5 stay 12x below it, 10 leave < 2e-6 a (fully relaxed).
+inline constexpr double kCreateRelaxationTimes = 10.0;
+inline constexpr double kMaxCreateDuration = 100.0;
 // Strain between two stress outputs of the shear run (the seed: thermo 10000 at
 // erate 1e-3 and dt 1e-4).
 inline constexpr double kStressOutputStrain = 0.001;
@@ -16,14 +21,15 @@ inline constexpr double kStressOutputStrain = 0.001;
 inline constexpr double kCreateThermoLines = 100.0;
 // Packings denser than this are not made by random insertion at the target phi (which
 // jams with deep overlaps near random close packing) but inserted at kCreatePhi, relaxed,
-// compressed to phi frictionlessly over kCompressDuration and relaxed at fixed volume for
-// kSettleDuration (time units), docs/numerics.md. The seed's phi = 0.5 is made as in the seed.
+// compressed to phi frictionlessly over the same duration and relaxed at fixed volume for
+// kSettleFraction of it, docs/numerics.md. The seed's phi = 0.5 is made as in the seed.
 inline constexpr double kCompressAbovePhi = 0.5;
 inline constexpr double kCreatePhi = 0.3;
-inline constexpr double kCompressDuration = 100.0;
-inline constexpr double kSettleDuration = 50.0;
+inline constexpr double kSettleFraction = 0.5;
 // "auto" creation timestep: this fraction of the small-small contact time (the usual DEM
-// resolution; the creation has neither lubrication nor a measured stress).
+// resolution; the creation has neither lubrication nor a measured stress). Not the shear
+// run's t_c/25: random insertion starts with near-coincident pairs, and at t_c/25 their
+// first push-apart gains energy (mu = 0, phi = 0.5: kinetic energy 3e5 per atom).
 inline constexpr double kCreationContactFraction = 1.0 / 50;
 // Largest contact overlap (units of the small radius a) a created packing may keep.
 inline constexpr double kMaxCreationOverlap = 0.01;

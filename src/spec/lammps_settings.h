@@ -35,6 +35,8 @@ struct LammpsSettings {
   double stability_timestep = 0;  // largest timestep accepted without allow_unstable
   double create_timestep = 0;  // timestep of the creation stage (no lubrication)
   double create_stability_timestep = 0;  // largest creation timestep accepted
+  double creation_relaxation_time = 0;   // slowest contact relaxation with drag
+  double create_duration = 0;  // time units of the relaxation (and of the compression)
   std::int64_t create_steps = 0;
   std::int64_t create_thermo_every = 0;  // thermo interval of the creation stage
   // Creation by compression (phi > kCompressAbovePhi): insertion box and step counts; the

@@ -60,6 +60,8 @@ const std::vector<ParameterKey>& parameter_keys() {
        "LAMMPS timestep, or \"auto\""},
       {"creation_timestep", K::real_or_auto, false, 0, true, kInf, false,
        "LAMMPS timestep of the packing creation, or \"auto\""},
+      {"creation_time", K::real_or_auto, false, 0, true, kInf, false,
+       "time units of the packing creation's relaxation, or \"auto\""},
       {"seed", K::integer, false, 1, false, kMaxInt32, false,
        "LAMMPS random seeds are positive 32-bit integers"},
       {"dump_every", K::integer, false, 0, false, kMaxInt32, false,
@@ -141,6 +143,7 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "h_cut") point.h_cut = x;
   else if (key == "timestep") point.timestep = value;
   else if (key == "creation_timestep") point.creation_timestep = value;
+  else if (key == "creation_time") point.creation_time = value;
   else if (key == "seed") point.seed = static_cast<std::int64_t>(x);
   else if (key == "dump_every") point.dump_every = static_cast<std::int64_t>(x);
   else if (key == "allow_unstable") point.allow_unstable = x != 0;

@@ -47,6 +47,7 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   auto all = fields;
   if (p.allow_unstable) all["allow_unstable"] = "true";
   if (p.creation_timestep) all["creation_timestep"] = canonical_real(*p.creation_timestep);
+  if (p.creation_time) all["creation_time"] = canonical_real(*p.creation_time);
   if (p.target_error != 0) all["target_error"] = canonical_real(p.target_error);
   if (p.max_strain != 0) all["max_strain"] = canonical_real(p.max_strain);
   std::string text = "{";
@@ -83,6 +84,7 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
     j["timestep"] = "auto";
   }
   if (p.creation_timestep) j["creation_timestep"] = *p.creation_timestep;
+  if (p.creation_time) j["creation_time"] = *p.creation_time;
   j["seed"] = p.seed;
   j["dump_every"] = p.dump_every;
   if (p.allow_unstable) j["allow_unstable"] = true;

@@ -50,7 +50,8 @@ case_run mu10 ', "mu": 10' 0 && expect_done "$WORK/mu10.db" "mu = 10"
 # A gap floor 100x below the seed's: the automatic timestep follows h_min.
 case_run hmin ', "h_min": 1e-5, "strain": 0.002' 0 && expect_done "$WORK/hmin.db" "h_min = 1e-5"
 dt_hmin=$(sqlite3 "$WORK/hmin.db" "SELECT timestep FROM results")
-awk -v d="$dt_hmin" 'BEGIN { exit !(d < 1e-5) }' || fail "h_min = 1e-5: timestep $dt_hmin not scaled"
+# X_A ~ 1/h_min: about 100x below the 1.32e-3 of h_min = 1e-3 (docs/numerics.md); 50x at least.
+awk -v d="$dt_hmin" 'BEGIN { exit !(d < 1.32e-3 / 50) }' || fail "h_min = 1e-5: timestep $dt_hmin not scaled"
 # A start with overlapping particles: random insertion at phi = 0.55 overlaps many pairs;
 # creation must relax them below the bound (checked by expect_done).
 case_run overlap ', "phi": 0.55, "seed": 99' 0 && expect_done "$WORK/overlap.db" "overlapping start"
