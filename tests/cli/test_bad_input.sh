@@ -28,6 +28,10 @@ expect_input_error base.timestep -1e-05 \
   "$BIN" run "$(bad dt 's["base"]["timestep"] = -1e-5')" --db "$db"
 expect_input_error base.creation_timestep 0.01 \
   "$BIN" run "$(bad create_dt 's["base"]["creation_timestep"] = 0.01')" --db "$db"
+expect_input_error base.creation_time 0 \
+  "$BIN" run "$(bad create_time 's["base"]["creation_time"] = 0')" --db "$db"
+expect_input_error base.creation_time 10000000 \
+  "$BIN" run "$(bad create_long 's["base"]["creation_time"] = 1e7')" --db "$db"
 expect_input_error base.size_ratio 0.9 \
   "$BIN" run "$(bad ratio 's["base"]["size_ratio"] = 0.9')" --db "$db"
 expect_input_error h_min 0.05 \
