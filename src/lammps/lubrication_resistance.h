@@ -7,6 +7,7 @@
 // motion, so a pair moving rigidly feels no translation force. See docs/physics.md and
 // ../shared/reference/physics.md §2 for the formulas and their normalisation.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -102,17 +103,24 @@ RHEO_LUBRICATION_INLINE double log_positive(double x) {
 template <class M> inline bool any_lane(M mask) {
   return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask)) != 0;
 }
+template <class M> inline bool all_lanes(M mask) {
+  return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask)) == 0xf;
+}
 #pragma GCC pop_options
 #else
 template <class M> RHEO_LUBRICATION_INLINE bool any_lane(M m) { return m[0] | m[1] | m[2] | m[3]; }
+template <class M> RHEO_LUBRICATION_INLINE bool all_lanes(M m) { return m[0] & m[1] & m[2] & m[3]; }
 #endif
 // Four lanes: the same bits and operations; k is converted through 2^52 + k + 2048
 // (exact, as the cast above), there being no vector 64-bit arithmetic shift or
-// integer-to-double conversion before AVX-512.
+// integer-to-double conversion before AVX-512. The range test is the same set, positive
+// normal and finite, tested by two floating-point comparisons (NaN fails both): AVX2 has
+// no unsigned 64-bit comparison, which took 14 instructions.
 RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
   const Bits4 bits = reinterpret_cast<Bits4>(x);
-  const auto outside = (bits - 0x0010000000000000ULL) >= 0x7fe0000000000000ULL;
-  if (any_lane(outside))
+  const auto inside = (x >= Double4{DBL_MIN, DBL_MIN, DBL_MIN, DBL_MIN}) &
+                      (x <= Double4{DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX});
+  if (!all_lanes(inside))
     return Double4{log_positive(x[0]), log_positive(x[1]), log_positive(x[2]), log_positive(x[3])};
   const Bits4 t = bits - 0x3fe6a09e667f3bcdULL;
   const Bits4 m_bits = bits - (t & 0xfff0000000000000ULL);
