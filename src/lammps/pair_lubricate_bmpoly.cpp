@@ -159,6 +159,9 @@ void PairLubricateBmpoly::init_style()
   // its lists on the same motion (rarely: see candidates_still_valid), from far fewer
   // pairs than the list holds.
   inner_skin_ = 0.1 * neighbor->skin;
+  // The close list's margin, a tenth of that again: the pairs in it but out of reach (a
+  // few % of it) cost less than filtering the candidates every step.
+  close_margin_ = 0.1 * inner_skin_;
 #if defined(RHEO_LUBRICATION_LANES)
   // Four close pairs at a time where the CPU has AVX2 (same numbers either way; the
   // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loop, for tests).
@@ -169,12 +172,14 @@ void PairLubricateBmpoly::init_style()
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
   type_reach_sq_.assign(2 * (ntypes + 1) * (ntypes + 1), 0.0);    // twice: see gather
   type_candidate_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
+  type_close_sq_.assign((ntypes + 1) * (ntypes + 1), 0.0);
   for (int ti = 1; ti <= ntypes; ti++)
     for (int tj = 1; tj <= ntypes; tj++) {
       const int k = ti * (ntypes + 1) + tj;
       const double reach = max_radius_[ti] + max_radius_[tj] + lub_.h_cut;
       type_reach_sq_[k] = type_reach_sq_[k + (ntypes + 1) * (ntypes + 1)] = reach * reach;
       type_candidate_sq_[k] = (reach + inner_skin_) * (reach + inner_skin_);
+      type_close_sq_[k] = (reach + close_margin_) * (reach + close_margin_);
       if (type_radius_[ti] > 0 && type_radius_[tj] > 0)
         type_prefactors_[k] =
             rheo::lubrication::pair_prefactors(type_radius_[ti], type_radius_[tj], lub_);
@@ -210,24 +215,30 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
   // Candidates may be reused unless LAMMPS rebuilt its lists or setup() ran (the same on
   // every rank), and then only after the displacement check (collective). With the drag
   // on, its loop over the owned atoms measures the displacements as well.
+  // (Displacements since the close list's build: see the header.)
   const bool reuse = pair_terms_on_ && candidates_valid_ && neighbor->ago != 0;
   double displacement_sq = 0;
   if (drag_on_)
     displacement_sq = reuse ? compute_drag<true>() : compute_drag<false>();
   else if (reuse)
-    displacement_sq = max_displacement_sq();
+    displacement_sq = max_displacement_sq(x_at_close_build_);
   if (pair_terms_on_) {
     // Radii are compared bit for bit with those at the gathering (owned and ghost atoms:
     // each candidate's tabulation was decided then); a local decision, after the
     // collective check.
-    bool valid = reuse && candidates_still_valid(displacement_sq);
+    bool rebuild_close = true;
+    bool valid = reuse && candidates_still_valid(displacement_sq, rebuild_close);
     if (valid) {
       const int nall = atom->nlocal + atom->nghost;
       valid = static_cast<int>(radius_at_gathering_.size()) == nall &&
           std::memcmp(atom->radius, radius_at_gathering_.data(), nall * sizeof(double)) == 0;
     }
-    if (!valid) gather_candidates();
-    compute_pair_terms();
+    if (!valid) {
+      gather_candidates();
+      rebuild_close = true;
+      moved_at_close_build_ = 0;
+    }
+    compute_pair_terms(rebuild_close);
   }
 }
 
@@ -305,15 +316,16 @@ void PairLubricateBmpoly::gather_candidates()
    pair left out was beyond reach + inner_skin_, and its distance has changed by at most
    D_i + D_j <= 2 D + S since (D: largest owned-atom displacement on any rank, which
    bounds the owner of any ghost; S: largest displacement of a periodic image by the box
-   change). d2: this rank's largest squared displacement; collective on several ranks.
+   change). d2: this rank's largest squared displacement since the close list's build
+   (D is at most its root plus moved_at_close_build_); collective on several ranks.
 ------------------------------------------------------------------------- */
 
-double PairLubricateBmpoly::max_displacement_sq() const
+double PairLubricateBmpoly::max_displacement_sq(const std::vector<double> &positions) const
 {
   const int nlocal = atom->nlocal;
-  if (3 * nlocal != static_cast<int>(x_at_gathering_.size())) return HUGE_VAL;
+  if (3 * nlocal != static_cast<int>(positions.size())) return HUGE_VAL;
   const double *x = rows<const double>(atom->x);
-  const double *x0 = x_at_gathering_.data();
+  const double *x0 = positions.data();
   double d2 = 0;
   for (int m = 0; m < 3 * nlocal; m += 3) {
     const double dx = x[m] - x0[m], dy = x[m + 1] - x0[m + 1], dz = x[m + 2] - x0[m + 2];
@@ -323,21 +335,40 @@ double PairLubricateBmpoly::max_displacement_sq() const
   return d2;
 }
 
-bool PairLubricateBmpoly::candidates_still_valid(double d2)
+double PairLubricateBmpoly::image_shift(const double *h0) const
+{
+  // Box vectors a = (h0, 0, 0), b = (h5, h1, 0), c = (h4, h3, h2) (Voigt order).
+  const double *h = domain->h;
+  const double da = std::fabs(h[0] - h0[0]);
+  const double db = std::sqrt((h[5] - h0[5]) * (h[5] - h0[5]) + (h[1] - h0[1]) * (h[1] - h0[1]));
+  const double dc = std::sqrt((h[4] - h0[4]) * (h[4] - h0[4]) + (h[3] - h0[3]) * (h[3] - h0[3]) +
+                              (h[2] - h0[2]) * (h[2] - h0[2]));
+  return image_reach_[0] * da + image_reach_[1] * db + image_reach_[2] * dc;
+}
+
+bool PairLubricateBmpoly::candidates_still_valid(double d2, bool &rebuild_close)
 {
   if (comm->nprocs > 1) {
     double all = 0;
     MPI_Allreduce(&d2, &all, 1, MPI_DOUBLE, MPI_MAX, world);
     d2 = all;
   }
-  // Box vectors a = (h0, 0, 0), b = (h5, h1, 0), c = (h4, h3, h2) (Voigt order).
-  const double *h = domain->h, *h0 = box_at_gathering_;
-  const double da = std::fabs(h[0] - h0[0]);
-  const double db = std::sqrt((h[5] - h0[5]) * (h[5] - h0[5]) + (h[1] - h0[1]) * (h[1] - h0[1]));
-  const double dc = std::sqrt((h[4] - h0[4]) * (h[4] - h0[4]) + (h[3] - h0[3]) * (h[3] - h0[3]) +
-                              (h[2] - h0[2]) * (h[2] - h0[2]));
-  const double image_shift = image_reach_[0] * da + image_reach_[1] * db + image_reach_[2] * dc;
-  return 2 * std::sqrt(d2) + image_shift < inner_skin_;
+  const double moved = std::sqrt(d2);    // since the close list's build
+  const bool valid =
+      2 * (moved + moved_at_close_build_) + image_shift(box_at_gathering_) < inner_skin_;
+  rebuild_close = !(2 * moved + image_shift(box_at_close_build_) < close_margin_);
+  if (valid && rebuild_close) {
+    // The displacement since the gathering, for the bound above until the next build
+    // (collective: every rank takes this branch together).
+    double since_gathering = max_displacement_sq(x_at_gathering_);
+    if (comm->nprocs > 1) {
+      double all = 0;
+      MPI_Allreduce(&since_gathering, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+      since_gathering = all;
+    }
+    moved_at_close_build_ = std::sqrt(since_gathering);
+  }
+  return valid;
 }
 
 namespace {
@@ -364,7 +395,12 @@ template <> struct Lanes<double> {
   }
   static double get(double v, int) { return v; }
   static double sqrt(double v) { return std::sqrt(v); }
-  static bool all_below(double v, double limit) { return v < limit; }
+  // Within reach: rsq < reach_sq and gap < h_cut (NaN: not within).
+  static bool within(double rsq, double reach_sq, double gap, double h_cut) {
+    return rsq < reach_sq && gap < h_cut;
+  }
+  static bool any(bool m) { return m; }
+  static double zero_unless(bool, double v) { return v; }    // (only called when within)
 };
 #if defined(RHEO_LUBRICATION_LANES)
 using rheo::lubrication::Double4;
@@ -412,18 +448,23 @@ template <> struct Lanes<Double4> {
   RHEO_LUBRICATION_INLINE static void store_rows(double (*row)[8], int k, Double4 a, Double4 b,
                                                  Double4 c, Double4 d);
   RHEO_LUBRICATION_INLINE static double get(Double4 v, int lane) { return v[lane]; }
+  typedef long long Mask4 __attribute__((vector_size(32)));
+  RHEO_LUBRICATION_INLINE static Mask4 within(Double4 rsq, Double4 reach_sq, Double4 gap,
+                                              double h_cut) {
+    return (rsq < reach_sq) & (gap < Double4{h_cut, h_cut, h_cut, h_cut});
+  }
+  // All bits of v where the mask is set, else +0.
+  RHEO_LUBRICATION_INLINE static Double4 zero_unless(Mask4 m, Double4 v) {
+    return reinterpret_cast<Double4>(m & reinterpret_cast<Mask4>(v));
+  }
 #if !defined(__clang__)
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) { return sqrt_lanes(v); }
-  RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
-    return lane_bits(v < Double4{limit, limit, limit, limit}) == 0xf;
-  }
+  RHEO_LUBRICATION_INLINE static bool any(Mask4 m) { return lane_bits(m) != 0; }
 #else
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) {
     return Double4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
   }
-  RHEO_LUBRICATION_INLINE static bool all_below(Double4 v, double limit) {
-    return v[0] < limit && v[1] < limit && v[2] < limit && v[3] < limit;
-  }
+  RHEO_LUBRICATION_INLINE static bool any(Mask4 m) { return m[0] | m[1] | m[2] | m[3]; }
 #endif
 };
 
@@ -493,13 +534,7 @@ template <class R, bool one_type_pair>
 RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 {
   CloseStage<R> s;
-  if (!close_pair_stage<R, one_type_pair>(c0, s)) {
-    // Within reach by rsq but not by the gap (rounding at the boundary): zero resistance.
-    if (Lanes<R>::count > 1)
-      for (int lane = 0; lane < Lanes<R>::count; lane++) close_pair_loads<double, false>(c0 + lane);
-    return;
-  }
-  close_pair_apply<R>(c0, s);
+  if (close_pair_stage<R, one_type_pair>(c0, s)) close_pair_apply<R>(c0, s);
 }
 
 template <class R, bool one_type_pair>
@@ -509,12 +544,15 @@ RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_stage(int c0, Close
   using rheo::lubrication::Vec3T;
   const Candidate *c = close_.data() + c0;
   const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
+  const double *reach_sq = type_reach_sq_.data();
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
 #define RHEO_PREFACTOR(name) \
   (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
 
-  const Vec3T<R> d{L::load(close_dx_.data() + c0), L::load(close_dy_.data() + c0),
-                   L::load(close_dz_.data() + c0)};    // i to j
+  const double *x = rows<const double>(atom->x);
+  const auto at_i = [c](int lane) { return c[lane].i3; };
+  const auto at_j = [c](int lane) { return c[lane].j3; };
+  const Vec3T<R> d = L::rows(x, at_j) - L::rows(x, at_i);    // i to j
   const R rsq = d.x * d.x + d.y * d.y + d.z * d.z;
   const R r = L::sqrt(rsq);
   const rheo::lubrication::PairPrefactorsT<R> p{
@@ -523,9 +561,15 @@ RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_stage(int c0, Close
       RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
 #undef RHEO_PREFACTOR
   const R gap = r - 2.0 * p.half_radius_sum;
-  if (!L::all_below(gap, lub_.h_cut)) return false;
+  // Within reach: by rsq (as the candidates are chosen) and by the gap.
+  const R reach = one_type_pair ? L::broadcast(reach_sq[c[0].k]) : RHEO_LANES(reach_sq[q.k]);
+  const auto within = L::within(rsq, reach, gap, lub_.h_cut);
+  if (!L::any(within)) return false;
   s.gap = gap;
   s.resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
+  auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
+  for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
+    *v = L::zero_unless(within, *v);
   const R inverse_r = 1.0 / r;
   s.n = {d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
   return true;
@@ -594,7 +638,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const int i3 = c[lane].i3, jw3 = c[lane].jw3;
-      const double dx = close_dx_[c0 + lane], dy = close_dy_[c0 + lane], dz = close_dz_[c0 + lane];
+      const double *xi = rows<const double>(atom->x) + i3, *xj = rows<const double>(atom->x) + c[lane].j3;
+      const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
       const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][6];
       v_tally_tensor(i3 / 3, (jw3 >= 0 ? jw3 : c[lane].j3) / 3, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
@@ -604,7 +649,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
 
 #if defined(RHEO_LUBRICATION_LANES)
 // The loads of close_[0, 4 m), four pairs at a time; returns 4 m. AVX2 without FMA: the
-// same IEEE operations as the double loop, so the same numbers. close_ is in runs of one
+// same IEEE operations as the double loop, so the same numbers (a lane out of reach adds
+// zero loads where the double loop skips the pair). close_ is in runs of one
 // type pair: four pairs whose first and last share it share the prefactors.
 __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int nclose)
 {
@@ -624,10 +670,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(i
     }
     for (int b = 0; b < nb; b++) {
       const int c = 4 * (g0 + b);
-      if (staged[b])
-        close_pair_apply<Double4>(c, stage[b]);
-      else    // as close_pair_loads: some lane not within h_cut by the gap
-        for (int lane = 0; lane < 4; lane++) close_pair_loads<double, false>(c + lane);
+      if (staged[b]) close_pair_apply<Double4>(c, stage[b]);
     }
   }
   return 4 * ngroups;
@@ -635,17 +678,16 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(i
 #endif
 
 #if defined(RHEO_LUBRICATION_LANES)
-// The filter of compute_pair_terms on candidates [0, 4 m), four at a time; returns 4 m.
+// The filter of build_close_list on candidates [0, 4 m), four at a time; returns 4 m.
 // Each candidate's rsq by the double loop's operations (x and y as one 128-bit
 // subtraction), one comparison for four, and no branch on its outcome: every candidate
 // is stored at nclose, which then moves past the kept ones only.
-__attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose)
+__attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose,
+                                                                    const double *reach_sq)
 {
   const double *x = rows<const double>(atom->x);
-  const double *reach_sq = type_reach_sq_.data();
   const Candidate *candidates = candidates_.data();
   Candidate *close = close_.data();
-  double *close_dx = close_dx_.data(), *close_dy = close_dy_.data(), *close_dz = close_dz_.data();
   std::ptrdiff_t n = nclose;
   int m = 0;
   for (; m + 3 < tabulated_candidates_; m += 4) {
@@ -687,9 +729,6 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::filter_avx2(int &nclose
 #pragma GCC unroll 4
     for (int lane = 0; lane < 4; lane++) {
       close[n] = c[lane];
-      close_dx[n] = dxy[lane][0];
-      close_dy[n] = dxy[lane][1];
-      close_dz[n] = dz[lane];
       n += (kept >> (lane == 1 ? 2 : lane == 2 ? 1 : lane)) & 1;    // lanes 0 2 1 3
     }
   }
@@ -755,47 +794,46 @@ __attribute__((noinline)) void PairLubricateBmpoly::own_radii_pair_loads(const C
                    -0.5 * (dx * fi.z + dz * fi.x), -0.5 * (dy * fi.z + dz * fi.y));
 }
 
-void PairLubricateBmpoly::compute_pair_terms()
+void PairLubricateBmpoly::build_close_list()
 {
-  if (candidates_.empty()) return;
   const auto *x = rows<const Triple>(atom->x);
-  const double *reach_sq = type_reach_sq_.data();
-
-  // Tabulated candidates within reach, (r_i + r_j + h_cut)^2 of the type pair, go to
-  // close_ with their i-to-j vector, evaluated four at a time below; the others (own
-  // radii, at the end) check their reach themselves.
+  const double *reach_sq = type_close_sq_.data();
+  // Tabulated candidates within reach + close_margin_ go to close_ (the others, own radii,
+  // at the end of candidates_, check their reach themselves each step).
   const int ntabulated = tabulated_candidates_;
-  if (close_.size() < static_cast<size_t>(ntabulated)) {
-    close_.resize(ntabulated);
-    close_dx_.resize(ntabulated);
-    close_dy_.resize(ntabulated);
-    close_dz_.resize(ntabulated);
-  }
+  if (close_.size() < static_cast<size_t>(ntabulated)) close_.resize(ntabulated);
   const Candidate *candidates = candidates_.data();
   Candidate *close = close_.data();
-  double *close_dx = close_dx_.data(), *close_dy = close_dy_.data(), *close_dz = close_dz_.data();
   int m = 0, nclose = 0;
 #if defined(RHEO_LUBRICATION_LANES)
-  if (use_avx2_) m = filter_avx2(nclose);
+  if (use_avx2_) m = filter_avx2(nclose, reach_sq);
 #endif
   for (; m < ntabulated; m++) {
     const Candidate &c = candidates[m];
     const double *xi = &x[0].x + c.i3, *xj = &x[0].x + c.j3;
     const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
     if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
-    close[nclose] = c;
-    close_dx[nclose] = dx;
-    close_dy[nclose] = dy;
-    close_dz[nclose] = dz;
-    nclose++;
+    close[nclose++] = c;
   }
-  for (size_t m = ntabulated; m < candidates_.size(); m++) own_radii_pair_loads(candidates[m]);
+  nclose_ = nclose;
+  const double *x_flat = rows<const double>(atom->x);
+  x_at_close_build_.assign(x_flat, x_flat + 3 * atom->nlocal);
+  std::memcpy(box_at_close_build_, domain->h, sizeof box_at_close_build_);
+}
 
+void PairLubricateBmpoly::compute_pair_terms(bool rebuild_close)
+{
+  if (rebuild_close) build_close_list();
+  const Candidate *candidates = candidates_.data();
+  for (size_t m = tabulated_candidates_; m < candidates_.size(); m++)
+    own_radii_pair_loads(candidates[m]);
+
+  // The close list, four pairs at a time where the CPU has AVX2.
   int c = 0;
 #if defined(RHEO_LUBRICATION_LANES)
-  if (use_avx2_) c = close_pair_loads_avx2(nclose);
+  if (use_avx2_) c = close_pair_loads_avx2(nclose_);
 #endif
-  for (; c < nclose; c++) close_pair_loads<double, false>(c);
+  for (; c < nclose_; c++) close_pair_loads<double, false>(c);
 }
 
 /* ----------------------------------------------------------------------
@@ -817,7 +855,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
   auto *f = rows<Triple>(atom->f);
   auto *torque = rows<Triple>(atom->torque);
   const double *radius = atom->radius;
-  const auto *x0 = reinterpret_cast<const Triple *>(x_at_gathering_.data());
+  const auto *x0 = reinterpret_cast<const Triple *>(x_at_close_build_.data());
   const auto &g = flow.gradient;
 #define RHEO_LANES(expr) L::gather([&](int lane) { const int a = i0 + lane; return (expr); })
   const R dx = RHEO_LANES(x[a].x - flow.lo.x), dy = RHEO_LANES(x[a].y - flow.lo.y),
@@ -868,7 +906,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlo
   double *f = rows<double>(atom->f);
   double *torque = rows<double>(atom->torque);
   const double *radius = atom->radius;
-  const double *x0 = x_at_gathering_.data();
+  const double *x0 = x_at_close_build_.data();
   const auto &g = flow.gradient;
 #define RHEO_FOUR(s) Double4{s, s, s, s}    // (a lambda would be a non-AVX call for clang)
   const Vec3 &w = flow.omega_inf;
@@ -930,7 +968,7 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
   double strain_rate[6];
   imposed.strain_rate(strain_rate);
 
-  if (measure_displacement && 3 * nlocal != static_cast<int>(x_at_gathering_.size())) {
+  if (measure_displacement && 3 * nlocal != static_cast<int>(x_at_close_build_.size())) {
     compute_drag<false>();
     return HUGE_VAL;    // atoms changed: gather again
   }

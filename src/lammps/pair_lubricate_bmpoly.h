@@ -74,27 +74,41 @@ class PairLubricateBmpoly : public Pair {
   // their prefactors, broadcast instead of gathered lane by lane.
   std::vector<Candidate> candidates_;
   int tabulated_candidates_ = 0;
-  // This step's tabulated candidates within reach (scratch), with their i-to-j vectors as
-  // the filter computed them (one array per component: four pairs are one load each).
+  // Close list: the tabulated candidates within reach + close_margin_ (per type pair:
+  // type_close_sq_) when the list was built, a second, smaller skin inside the candidates'.
+  // Built again when 2 D' + S' reaches close_margin_ (D', S' as D, S above, since the
+  // build), i.e. every few hundred steps instead of filtering the candidates every step;
+  // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
+  // D <= D' + moved_at_close_build_ (the largest displacement since the gathering when the
+  // list was built), so the displacement measured each step is D' only.
   std::vector<Candidate> close_;
-  std::vector<double> close_dx_, close_dy_, close_dz_;
-  std::vector<double> type_candidate_sq_;
+  int nclose_ = 0;
+  std::vector<double> type_candidate_sq_, type_close_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
+  std::vector<double> x_at_close_build_;    // the same at the close list's build
   std::vector<double> radius_at_gathering_;    // owned and ghost atoms' radii
   double box_at_gathering_[6] = {};       // domain->h
+  double box_at_close_build_[6] = {};
+  double moved_at_close_build_ = 0;
   int image_reach_[3] = {};               // periodic images a ghost can be away, per axis
-  double inner_skin_ = 0;
+  double inner_skin_ = 0, close_margin_ = 0;
   bool candidates_valid_ = false;
   std::unordered_map<tagint, int> owned_index_;    // scratch of gather_candidates
 
   void gather_candidates();
-  bool candidates_still_valid(double max_displacement_sq);
-  double max_displacement_sq() const;    // of owned atoms since the gathering
+  // d2: this rank's largest squared displacement since the close list's build; sets
+  // rebuild_close (collective, the same on every rank).
+  bool candidates_still_valid(double d2, bool &rebuild_close);
+  double image_shift(const double *box_then) const;
+  // Of owned atoms since positions x0 (3 per atom) were taken.
+  double max_displacement_sq(const std::vector<double> &x0) const;
   void allocate();
-  void compute_pair_terms();
+  void build_close_list();
+  void compute_pair_terms(bool rebuild_close);
   template <class R, bool one_type_pair> void close_pair_loads(int c);
   // close_pair_loads in two halves: the gap-dependent part (square root, divisions, log:
-  // one long dependency chain), false if some lane is not within h_cut; then the loads.
+  // one long dependency chain), false if no lane is within reach (lanes out of reach get
+  // zero resistance); then the loads.
   // The AVX2 loop runs the first over a block of pairs before the second, so that the
   // chains of different pairs overlap.
   template <class R> struct CloseStage {
@@ -105,7 +119,7 @@ class PairLubricateBmpoly : public Pair {
   template <class R, bool one_type_pair> bool close_pair_stage(int c, CloseStage<R> &s);
   template <class R> void close_pair_apply(int c, const CloseStage<R> &s);
   int close_pair_loads_avx2(int nclose);
-  int filter_avx2(int &nclose);
+  int filter_avx2(int &nclose, const double *reach_sq);
   void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
   // Adds the drag; returns the largest squared displacement of an owned atom since the
