@@ -159,9 +159,11 @@ void PairLubricateBmpoly::init_style()
   // its lists on the same motion (rarely: see candidates_still_valid), from far fewer
   // pairs than the list holds.
   inner_skin_ = 0.1 * neighbor->skin;
-  // The close list's margin, a tenth of that again: the pairs in it but out of reach (a
-  // few % of it) cost less than filtering the candidates every step.
-  close_margin_ = 0.1 * inner_skin_;
+  // The close list's margin, a twentieth of that: the pairs in it but out of reach (a few
+  // % of it) cost less than filtering the candidates every step, and it is built again
+  // every ~150 steps in the seed's shear (a tenth: ~300 steps, 5 k instructions per step
+  // more at N = 2000; three hundredths: ~100 steps, 1 k less).
+  close_margin_ = 0.05 * inner_skin_;
 #if defined(RHEO_LUBRICATION_LANES)
   // Four close pairs at a time where the CPU has AVX2 (same numbers either way; the
   // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loop, for tests).

@@ -77,7 +77,7 @@ class PairLubricateBmpoly : public Pair {
   // Close list: the tabulated candidates within reach + close_margin_ (per type pair:
   // type_close_sq_) when the list was built, a second, smaller skin inside the candidates'.
   // Built again when 2 D' + S' reaches close_margin_ (D', S' as D, S above, since the
-  // build), i.e. every few hundred steps instead of filtering the candidates every step;
+  // build), i.e. every ~150 steps instead of filtering the candidates every step;
   // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
   // D <= D' + moved_at_close_build_ (the largest displacement since the gathering when the
   // list was built), so the displacement measured each step is D' only.
