@@ -402,7 +402,8 @@ template <> struct Lanes<double> {
     return rsq < reach_sq && gap < h_cut;
   }
   static bool any(bool m) { return m; }
-  static double zero_unless(bool, double v) { return v; }    // (only called when within)
+  static double as_bits(bool) { return 0; }    // (unused: a pair out of reach stops)
+  static double zero_unless(double, double v) { return v; }
 };
 #if defined(RHEO_LUBRICATION_LANES)
 using rheo::lubrication::Double4;
@@ -455,9 +456,10 @@ template <> struct Lanes<Double4> {
                                               double h_cut) {
     return (rsq < reach_sq) & (gap < Double4{h_cut, h_cut, h_cut, h_cut});
   }
-  // All bits of v where the mask is set, else +0.
-  RHEO_LUBRICATION_INLINE static Double4 zero_unless(Mask4 m, Double4 v) {
-    return reinterpret_cast<Double4>(m & reinterpret_cast<Mask4>(v));
+  // The mask kept as a Double4 (CloseStage::within), and v where it is set, else +0.
+  RHEO_LUBRICATION_INLINE static Double4 as_bits(Mask4 m) { return reinterpret_cast<Double4>(m); }
+  RHEO_LUBRICATION_INLINE static Double4 zero_unless(Double4 bits, Double4 v) {
+    return reinterpret_cast<Double4>(reinterpret_cast<Mask4>(bits) & reinterpret_cast<Mask4>(v));
   }
 #if !defined(__clang__)
   RHEO_LUBRICATION_INLINE static Double4 sqrt(Double4 v) { return sqrt_lanes(v); }
@@ -536,46 +538,58 @@ template <class R, bool one_type_pair>
 RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
 {
   CloseStage<R> s;
-  if (close_pair_stage<R, one_type_pair>(c0, s)) close_pair_apply<R>(c0, s);
+  if (!close_pair_geometry<R, one_type_pair>(c0, s)) return;
+  close_pair_resistances<R, one_type_pair>(c0, s);
+  close_pair_apply<R>(c0, s);
 }
 
+#define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
+#define RHEO_PREFACTOR(name) \
+  (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
+
 template <class R, bool one_type_pair>
-RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_stage(int c0, CloseStage<R> &s)
+RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(int c0, CloseStage<R> &s)
 {
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
   const Candidate *c = close_.data() + c0;
   const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
   const double *reach_sq = type_reach_sq_.data();
-#define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
-#define RHEO_PREFACTOR(name) \
-  (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
-
   const double *x = rows<const double>(atom->x);
   const auto at_i = [c](int lane) { return c[lane].i3; };
   const auto at_j = [c](int lane) { return c[lane].j3; };
   const Vec3T<R> d = L::rows(x, at_j) - L::rows(x, at_i);    // i to j
   const R rsq = d.x * d.x + d.y * d.y + d.z * d.z;
   const R r = L::sqrt(rsq);
-  const rheo::lubrication::PairPrefactorsT<R> p{
-      RHEO_PREFACTOR(half_radius_sum), RHEO_PREFACTOR(xa_inverse_gap), RHEO_PREFACTOR(xa_log),
-      RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
-      RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
-#undef RHEO_PREFACTOR
-  const R gap = r - 2.0 * p.half_radius_sum;
+  const R gap = r - 2.0 * RHEO_PREFACTOR(half_radius_sum);
   // Within reach: by rsq (as the candidates are chosen) and by the gap.
   const R reach = one_type_pair ? L::broadcast(reach_sq[c[0].k]) : RHEO_LANES(reach_sq[q.k]);
   const auto within = L::within(rsq, reach, gap, lub_.h_cut);
   if (!L::any(within)) return false;
   s.gap = gap;
-  s.resistance = rheo::lubrication::close_pair_resistance(p, gap, lub_);
-  auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
-  for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
-    *v = L::zero_unless(within, *v);
+  s.within = L::as_bits(within);
   const R inverse_r = 1.0 / r;
   s.n = {d.x * inverse_r, d.y * inverse_r, d.z * inverse_r};
   return true;
 }
+
+template <class R, bool one_type_pair>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(int c0, CloseStage<R> &s)
+{
+  using L = Lanes<R>;
+  const Candidate *c = close_.data() + c0;
+  const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
+  const rheo::lubrication::PairPrefactorsT<R> p{
+      RHEO_PREFACTOR(half_radius_sum), RHEO_PREFACTOR(xa_inverse_gap), RHEO_PREFACTOR(xa_log),
+      RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
+      RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
+  s.resistance = rheo::lubrication::close_pair_resistance(p, s.gap, lub_);
+  auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
+  for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
+    *v = L::zero_unless(s.within, *v);
+}
+#undef RHEO_PREFACTOR
+#undef RHEO_LANES
 
 template <class R>
 RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const CloseStage<R> &s)
@@ -605,7 +619,6 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   const auto at_j = [c](int lane) { return c[lane].j3; };
   const Vec3T<R> du = L::rows(v, at_j) - L::rows(v, at_i);
   const Vec3T<R> omega_i = L::rows(omega, at_i), omega_j = L::rows(omega, at_j);
-#undef RHEO_LANES
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
   // Applied pair after pair, as a loop over the pairs would, from the loads transposed
@@ -657,8 +670,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
 __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int nclose)
 {
   const Candidate *close = close_.data();
-  // Blocks of up to 16 groups of four: the stages of a block first (independent chains
-  // of square root, divisions and log, overlapped by the CPU), then their loads in order.
+  // Blocks of up to 16 groups of four: the stages of a block first, in two passes
+  // (geometry: square root and 1/r; resistances: 1/h and the log), then their loads in
+  // order. Each pass is a short loop of independent chains, so the CPU overlaps several
+  // groups' chains (one pass of both was too long for that: the log's wait showed).
   constexpr int block = 16;
   CloseStage<Double4> stage[block];
   bool staged[block];
@@ -667,8 +682,16 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(i
     const int nb = ngroups - g0 < block ? ngroups - g0 : block;
     for (int b = 0; b < nb; b++) {
       const int c = 4 * (g0 + b);
-      staged[b] = close[c].k == close[c + 3].k ? close_pair_stage<Double4, true>(c, stage[b])
-                                               : close_pair_stage<Double4, false>(c, stage[b]);
+      staged[b] = close[c].k == close[c + 3].k ? close_pair_geometry<Double4, true>(c, stage[b])
+                                               : close_pair_geometry<Double4, false>(c, stage[b]);
+    }
+    for (int b = 0; b < nb; b++) {
+      const int c = 4 * (g0 + b);
+      if (!staged[b]) continue;
+      if (close[c].k == close[c + 3].k)
+        close_pair_resistances<Double4, true>(c, stage[b]);
+      else
+        close_pair_resistances<Double4, false>(c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
       const int c = 4 * (g0 + b);

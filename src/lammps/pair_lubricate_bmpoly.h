@@ -106,17 +106,18 @@ class PairLubricateBmpoly : public Pair {
   void build_close_list();
   void compute_pair_terms(bool rebuild_close);
   template <class R, bool one_type_pair> void close_pair_loads(int c);
-  // close_pair_loads in two halves: the gap-dependent part (square root, divisions, log:
-  // one long dependency chain), false if no lane is within reach (lanes out of reach get
-  // zero resistance); then the loads.
-  // The AVX2 loop runs the first over a block of pairs before the second, so that the
-  // chains of different pairs overlap.
+  // close_pair_loads in three parts: the geometry (square root, 1/r), false if no lane is
+  // within reach; the resistances (1/h, log), zero for lanes out of reach; then the loads.
+  // The AVX2 loop runs each of the first two over a block of pairs before the next, so
+  // that the dependency chains of different pairs overlap.
   template <class R> struct CloseStage {
     rheo::lubrication::PairResistanceT<R> resistance;
     rheo::lubrication::Vec3T<R> n;
     R gap;
+    R within;    // vector lanes: all bits set where within reach
   };
-  template <class R, bool one_type_pair> bool close_pair_stage(int c, CloseStage<R> &s);
+  template <class R, bool one_type_pair> bool close_pair_geometry(int c, CloseStage<R> &s);
+  template <class R, bool one_type_pair> void close_pair_resistances(int c, CloseStage<R> &s);
   template <class R> void close_pair_apply(int c, const CloseStage<R> &s);
   int close_pair_loads_avx2(int nclose);
   int filter_avx2(int &nclose, const double *reach_sq);
