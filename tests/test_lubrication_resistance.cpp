@@ -271,8 +271,9 @@ TEST(LubricationResistance, StokesDragAndStresslet) {
               1e-15);
 }
 
-// log_positive replaces std::log in ln(1/xi) = ln((a_i + a_j) / (2h)), whose argument
-// lies in [(a_i + a_j)/(2 h_cut), (a_i + a_j)/(2 h_min)] (h is clamped to [h_min, h_cut]).
+// log_positive replaces std::log in ln(1/xi) = ln((a_i + a_j) / 2) - ln h, whose argument
+// h lies in [h_min, h_cut] (clamped); earlier ln((a_i + a_j) / (2h)) itself, in
+// [(a_i + a_j)/(2 h_cut), (a_i + a_j)/(2 h_min)]: both ranges are checked.
 // Bound: the atanh series is cut after s^17 with |s| <= 3 - 2 sqrt(2), a truncation below
 // z^9 / (19 (1 - z)) = 9.0e-16 relative to ln m (z = s^2; checked below); with the
 // rounding of its ~15 operations and std::log's own error (< 1 ulp) the two differ by
@@ -293,6 +294,8 @@ TEST(LubricationResistance, LogPositiveMatchesStdLog) {
   // h_cut of the tests and the seed, and a wider gap range, log-uniform.
   for (int n = 0; n < 300000; n++) check(std::exp(std::log(1 / (2 * kHCut)) + u(rng) * std::log(800.0)));
   for (int n = 0; n < 100000; n++) check(1 / 0.2 + u(rng) * (8 / 1e-4 - 1 / 0.2));
+  // The gaps themselves, h_min / 10 to 10 h_cut, log-uniform.
+  for (int n = 0; n < 100000; n++) check(kHMin / 10 * std::exp(u(rng) * std::log(100 * kHCut / kHMin)));
   // Any positive normal number, and the neighbourhood of 1 (ln x -> 0, relative bound).
   for (int n = 0; n < 100000; n++) check(std::exp((u(rng) - 0.5) * 1400));
   for (int n = 0; n < 100000; n++) check(0.5 + 1.5 * u(rng));
@@ -325,7 +328,8 @@ __attribute__((target("avx2"))) void expect_lanes_match(const std::vector<double
     const PairPrefactorsT<Double4> p4{
         Double4{} + p.half_radius_sum, Double4{} + p.xa_inverse_gap, Double4{} + p.xa_log,
         Double4{} + p.ya_log,          Double4{} + p.yb_i_log,       Double4{} + p.yb_j_log,
-        Double4{} + p.yc11_log,        Double4{} + p.yc12_log,       Double4{} + p.yc22_log};
+        Double4{} + p.yc11_log,        Double4{} + p.yc12_log,       Double4{} + p.yc22_log,
+        Double4{} + p.log_half_radius_sum};
     const Double4 x = 1.7 / (gap + 0.02);    // positive: gaps are above -0.01
     const Double4 log4 = log_positive(x);
     const auto r4 = close_pair_resistance(p4, gap, settings());

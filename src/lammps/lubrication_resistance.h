@@ -55,7 +55,7 @@ typedef double Double4 __attribute__((vector_size(32)));
 typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
 #endif
 
-// Natural logarithm of a positive normal number, for the ln(1/xi) of every close pair:
+// Natural logarithm of a positive normal number, for the ln h of every close pair:
 // inline, because a libm call in the pair loop clobbers every vector register around it,
 // and about 35 instructions. x = 2^k m with m in [sqrt(1/2), sqrt(2)) read from the bits
 // of x; ln m = 2 atanh(s) = 2 s (1 + s^2/3 + s^4/5 + ...), s = (m - 1)/(m + 1), summed to
@@ -171,7 +171,7 @@ struct ResistanceFunctionCoefficients {
 // the same radius. With 1/xi = (a_i + a_j) / (2h), each coefficient of PairResistance is
 // (prefactor / h) or (prefactor * ln(1/xi)).
 template <class R> struct PairPrefactorsT {
-  R half_radius_sum{};  // (a_i + a_j) / 2: ln(1/xi) = ln(half_radius_sum / h)
+  R half_radius_sum{};  // (a_i + a_j) / 2
   R xa_inverse_gap{};   // 6 pi eta a_i X^A_11[1/xi] (a_i + a_j) / 2, times 1/h
   R xa_log{};           // 6 pi eta a_i X^A_11[log]
   R ya_log{};           // 6 pi eta a_i Y^A_11[log]
@@ -180,6 +180,7 @@ template <class R> struct PairPrefactorsT {
   R yc11_log{};         // 8 pi eta a_i^3 Y^C_11[log](beta)
   R yc12_log{};         // pi eta (a_i + a_j)^3 Y^C_12[log](beta)
   R yc22_log{};         // 8 pi eta a_j^3 Y^C_11[log](1/beta)
+  R log_half_radius_sum{};  // ln((a_i + a_j) / 2): ln(1/xi) = log_half_radius_sum - ln h
 };
 using PairPrefactors = PairPrefactorsT<double>;
 
@@ -199,11 +200,14 @@ inline PairPrefactors pair_prefactors(double a_i, double a_j, const Settings& s)
   p.yc11_log = 8 * pi * eta * a_i * a_i * a_i * F::yc11_log(beta);
   p.yc12_log = pi * eta * F::cube(a_i + a_j) * F::yc12_log(beta);
   p.yc22_log = 8 * pi * eta * a_j * a_j * a_j * F::yc11_log(inverse_beta);
+  p.log_half_radius_sum = std::log(p.half_radius_sum);
   return p;
 }
 
 // Resistance of a pair with prefactors p at surface gap h. Zero for h >= h_cut; for
 // h < h_min (overlapping pairs included) the value at h_min. One division and one log.
+// ln(1/xi) is ln((a_i + a_j) / 2) - ln h, not ln((a_i + a_j) / (2h)): the log then waits
+// for h only, not for 1/h and a product (the pair loop's longest dependency chain).
 RHEO_LUBRICATION_INLINE double larger(double a, double b) { return a > b ? a : b; }
 #if defined(RHEO_LUBRICATION_LANES)
 RHEO_LUBRICATION_INLINE Double4 larger(Double4 a, double b) {
@@ -221,7 +225,7 @@ RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefa
   const R inverse_h = 1.0 / h;
   r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
-  const R log_xi = log_positive(p.half_radius_sum * inverse_h);  // ln(1/xi)
+  const R log_xi = p.log_half_radius_sum - log_positive(h);  // ln(1/xi)
   r.x_a += p.xa_log * log_xi;
   r.y_a = p.ya_log * log_xi;
   r.y_b_i = p.yb_i_log * log_xi;

@@ -582,7 +582,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(int c0,
   const rheo::lubrication::PairPrefactorsT<R> p{
       RHEO_PREFACTOR(half_radius_sum), RHEO_PREFACTOR(xa_inverse_gap), RHEO_PREFACTOR(xa_log),
       RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
-      RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log)};
+      RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log),
+      RHEO_PREFACTOR(log_half_radius_sum)};
   s.resistance = rheo::lubrication::close_pair_resistance(p, s.gap, lub_);
   auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
   for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
