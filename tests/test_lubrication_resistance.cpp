@@ -9,6 +9,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -361,6 +362,77 @@ TEST(LubricationResistance, FourLanesMatchDoubleBitForBit) {
   std::uniform_real_distribution<double> u(-0.01, kHCut);    // clamped and open gaps
   for (int n = 0; n < 4000; n++) gaps.push_back(u(rng));
   expect_lanes_match(gaps);
+}
+#endif
+
+#if defined(RHEO_LUBRICATION_LANES8)
+// Eight lanes (the pair style's AVX-512 loop) likewise, every coefficient and load. This
+// file is compiled without -ffp-contract=off, and AVX-512 has FMA: contraction is
+// switched off here as in the pair style's source.
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off")
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void expect_eight_lanes_match(
+    const std::vector<double>& gaps, double ai, double aj) {
+  const PairPrefactors p = pair_prefactors(ai, aj, settings());
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (size_t g = 0; g + 7 < gaps.size(); g += 8) {
+    Double8 gap;
+    for (int lane = 0; lane < 8; lane++) gap[lane] = gaps[g + lane];
+    const PairPrefactorsT<Double8> p8{
+        Double8{} + p.half_radius_sum, Double8{} + p.xa_inverse_gap, Double8{} + p.xa_log,
+        Double8{} + p.ya_log,          Double8{} + p.yb_i_log,       Double8{} + p.yb_j_log,
+        Double8{} + p.yc11_log,        Double8{} + p.yc12_log,       Double8{} + p.yc22_log,
+        Double8{} + p.log_half_radius_sum};
+    const Double8 x = 1.7 / (gap + 0.02);    // positive: gaps are above -0.01
+    const Double8 log8 = log_positive(x);
+    const auto r8 = close_pair_resistance(p8, gap, settings());
+    const Vec3T<Double8> n{Double8{} + kN.x, Double8{} + kN.y, Double8{} + kN.z};
+    const Vec3T<Double8> du{gap * 3.0, gap - 0.2, Double8{} + 0.4};
+    const Vec3T<Double8> wi{Double8{} + 0.1, gap * -7.0, Double8{} + 0.3};
+    const Vec3T<Double8> wj{gap + 0.5, Double8{} - 0.6, gap * gap};
+    const auto l8 = pair_loads(r8, n, {du, wi, wj});
+    const auto drag8 = stokes_drag_coefficients(gap + 1.0, kEta);
+    for (int lane = 0; lane < 8; lane++) {
+      const double h = gap[lane];
+      EXPECT_TRUE(same(log8[lane], log_positive(1.7 / (h + 0.02)))) << "h = " << h;
+      const PairResistance r = resistance_at_gap(p, h, settings());
+      const double want_r[7] = {r.x_a, r.y_a, r.y_b_i, r.y_b_j, r.y_c_11, r.y_c_12, r.y_c_22};
+      const Double8 got_r[7] = {r8.x_a, r8.y_a, r8.y_b_i, r8.y_b_j, r8.y_c_11, r8.y_c_12, r8.y_c_22};
+      for (int k = 0; k < 7; k++) EXPECT_TRUE(same(got_r[k][lane], want_r[k])) << "h = " << h << ", k = " << k;
+      const PairLoads l = pair_loads(r, kN, {{h * 3.0, h - 0.2, 0.4}, {0.1, h * -7.0, 0.3},
+                                             {h + 0.5, -0.6, h * h}});
+      const Vec3 want_l[3] = {l.force_i, l.torque_i, l.torque_j};
+      const Vec3T<Double8> got_l[3] = {l8.force_i, l8.torque_i, l8.torque_j};
+      for (int k = 0; k < 3; k++) {
+        EXPECT_TRUE(same(got_l[k].x[lane], want_l[k].x)) << "h = " << h << ", load " << k;
+        EXPECT_TRUE(same(got_l[k].y[lane], want_l[k].y)) << "h = " << h << ", load " << k;
+        EXPECT_TRUE(same(got_l[k].z[lane], want_l[k].z)) << "h = " << h << ", load " << k;
+      }
+      const auto drag = stokes_drag_coefficients(h + 1.0, kEta);
+      EXPECT_TRUE(same(drag8.translation[lane], drag.translation));
+      EXPECT_TRUE(same(drag8.rotation[lane], drag.rotation));
+    }
+  }
+  // Lanes outside the positive normal range: std::log lane by lane, the others as above.
+  const Double8 odd{0.0, -1.0, DBL_MIN / 8, std::numeric_limits<double>::infinity(), 2.5,
+                    DBL_MIN, DBL_MAX, 1e-3};
+  const Double8 log_odd = log_positive(odd);
+  for (int lane = 0; lane < 8; lane++)
+    EXPECT_TRUE(same(log_odd[lane], log_positive(odd[lane])) ||
+                (std::isnan(log_odd[lane]) && std::isnan(log_positive(odd[lane]))))
+        << "x = " << odd[lane];
+}
+#pragma GCC pop_options
+
+TEST(LubricationResistance, EightLanesMatchDoubleBitForBit) {
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||
+      !__builtin_cpu_supports("avx512vl"))
+    GTEST_SKIP() << "no AVX-512 F/DQ/VL on this CPU";
+  std::vector<double> gaps;
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-0.01, kHCut);    // clamped and open gaps
+  for (int n = 0; n < 8000; n++) gaps.push_back(u(rng));
+  for (const auto& [ai, aj] : kRadii) expect_eight_lanes_match(gaps, ai, aj);
 }
 #endif
 

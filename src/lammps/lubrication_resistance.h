@@ -22,8 +22,8 @@
 
 namespace rheo::lubrication {
 
-// The per-pair functions are templates on the number type R: double, or Double4 (four
-// pairs, one per lane) for the pair style's loop. Each lane does the operations of the double version in the same order, so the
+// The per-pair functions are templates on the number type R: double, or Double4 / Double8
+// (four / eight pairs, one per lane) for the pair style's loops. Each lane does the operations of the double version in the same order, so the
 // numbers are the same bit for bit.
 template <class R> struct Vec3T {
   R x{}, y{}, z{};
@@ -53,6 +53,16 @@ inline double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef double Double4 __attribute__((vector_size(32)));
 typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
+#if !defined(__clang__)
+// Eight pairs per AVX-512 register (GCC only: the mask helpers below use its target
+// pragmas), where the CPU has avx512f, dq and vl. AVX-512 has FMA: the pair style's
+// source is compiled with -ffp-contract=off, so a * b + c stays two roundings, as in
+// the double loop.
+#define RHEO_LUBRICATION_LANES8 1
+typedef double Double8 __attribute__((vector_size(64)));
+typedef std::uint64_t Bits8 __attribute__((vector_size(64)));
+typedef long long Mask8 __attribute__((vector_size(64)));    // comparisons, signed shift
+#endif
 #endif
 
 // Natural logarithm of a positive normal number, for the ln h of every close pair:
@@ -127,6 +137,34 @@ RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
   const Bits4 k_biased = ((t + (0x800ULL << 52)) >> 52) | 0x4330000000000000ULL;
   const Double4 k = reinterpret_cast<Double4>(k_biased) - (4503599627370496.0 + 2048.0);
   return log_of_reduced(reinterpret_cast<Double4>(m_bits), k);
+}
+#endif
+
+#if defined(RHEO_LUBRICATION_LANES8)
+// Eight-lane comparisons into a mask register (vcmppd), one bit per lane, and the larger
+// of two (vmaxpd: a > b ? a : b, NaN and zeros included). GCC 12 compiles the generic
+// vector comparisons and ?: of 512-bit vectors lane by lane. Declared as any_lane above.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl")
+inline int less_lanes8(Double8 a, Double8 b) { return __builtin_ia32_cmppd512_mask(a, b, 0x11, 0xff, 4); }
+inline int at_most_lanes8(Double8 a, Double8 b) { return __builtin_ia32_cmppd512_mask(a, b, 0x12, 0xff, 4); }
+inline Double8 larger_lanes8(Double8 a, Double8 b) { return __builtin_ia32_maxpd512_mask(a, b, a, 0xff, 4); }
+#pragma GCC pop_options
+// Eight lanes: the same bits and operations. AVX-512 has the 64-bit arithmetic shift
+// (vpsraq) and the integer-to-double conversion (vcvtqq2pd, exact for k): the scalar
+// version's own steps.
+RHEO_LUBRICATION_INLINE Double8 log_positive(Double8 x) {
+  const Bits8 bits = reinterpret_cast<Bits8>(x);
+  const Double8 lo = Double8{} + DBL_MIN, hi = Double8{} + DBL_MAX;
+  if ((at_most_lanes8(lo, x) & at_most_lanes8(x, hi)) != 0xff) {
+    Double8 y;
+    for (int lane = 0; lane < 8; lane++) y[lane] = log_positive(x[lane]);
+    return y;
+  }
+  const Bits8 t = bits - 0x3fe6a09e667f3bcdULL;
+  const Bits8 m_bits = bits - (t & 0xfff0000000000000ULL);
+  const Double8 k = __builtin_convertvector(reinterpret_cast<Mask8>(t) >> 52, Double8);
+  return log_of_reduced(reinterpret_cast<Double8>(m_bits), k);
 }
 #endif
 
@@ -213,6 +251,11 @@ RHEO_LUBRICATION_INLINE double larger(double a, double b) { return a > b ? a : b
 RHEO_LUBRICATION_INLINE Double4 larger(Double4 a, double b) {
   const Double4 bb{b, b, b, b};
   return a > bb ? a : bb;
+}
+#endif
+#if defined(RHEO_LUBRICATION_LANES8)
+RHEO_LUBRICATION_INLINE Double8 larger(Double8 a, double b) {
+  return larger_lanes8(a, Double8{} + b);
 }
 #endif
 

@@ -166,9 +166,15 @@ void PairLubricateBmpoly::init_style()
   close_margin_ = 0.05 * inner_skin_;
 #if defined(RHEO_LUBRICATION_LANES)
   // Four close pairs at a time where the CPU has AVX2 (same numbers either way; the
-  // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loop, for tests).
+  // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loops, for tests).
   __builtin_cpu_init();
   use_avx2_ = __builtin_cpu_supports("avx2") && !std::getenv("RHEO_BMPOLY_NO_AVX2");
+#endif
+#if defined(RHEO_LUBRICATION_LANES8)
+  // Eight where it has AVX-512 F, DQ and VL (RHEO_BMPOLY_NO_AVX512: four, for tests).
+  use_avx512_ = use_avx2_ && __builtin_cpu_supports("avx512f") &&
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+      !std::getenv("RHEO_BMPOLY_NO_AVX512");
 #endif
   candidates_valid_ = false;
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});
@@ -527,6 +533,85 @@ RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(c
 }
 #undef RHEO_SHUFFLE
 #endif
+
+#if defined(RHEO_LUBRICATION_LANES8)
+using rheo::lubrication::Double8;
+using rheo::lubrication::Mask8;
+typedef long long Index8 __attribute__((vector_size(64)));
+#define RHEO_SHUFFLE8(a, b, ...) __builtin_shuffle(a, b, Index8{__VA_ARGS__})
+// vsqrtpd, vpmovm2q and the 128-bit inserts from memory, for the AVX-512 loop (declared
+// as sqrt_lanes above).
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl")
+inline Double8 sqrt_lanes8(Double8 v) { return __builtin_ia32_sqrtpd512_mask(v, v, 0xff, 4); }
+// A lane mask (bits of an int) as all bits set or clear per lane (vpmovm2q).
+inline Double8 bits_of_mask8(int m) {
+  return reinterpret_cast<Double8>(__builtin_ia32_cvtmask2q512(static_cast<unsigned char>(m)));
+}
+// (x, y) of four rows as one register, lanes a a b b c c d d.
+inline Double8 four_rows(const double *a, const double *b, const double *c, const double *d) {
+  const Double4 ab = __builtin_ia32_vinsertf128_pd256(__builtin_ia32_pd256_pd(load2(a)), load2(b), 1);
+  const Double4 cd = __builtin_ia32_vinsertf128_pd256(__builtin_ia32_pd256_pd(load2(c)), load2(d), 1);
+  const Double8 ab8 = __builtin_ia32_pd512_256pd(ab);
+  return __builtin_ia32_insertf64x4_mask(ab8, cd, 1, ab8, 0xff);
+}
+#pragma GCC pop_options
+template <> struct Lanes<Double8> {
+  static constexpr int count = 8;
+  template <class G> RHEO_LUBRICATION_INLINE static Double8 gather(G g) {
+    return Double8{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7)};
+  }
+  RHEO_LUBRICATION_INLINE static Double8 broadcast(double v) { return Double8{} + v; }
+  RHEO_LUBRICATION_INLINE static void store(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
+  // The rows (x, y, z) at offsets index(0..7) of base as x, y and z lanes: (x, y) and
+  // (y, z) of four atoms per register, unpacked into x, y and z.
+  template <class I>
+  RHEO_LUBRICATION_INLINE static rheo::lubrication::Vec3T<Double8> rows(const double *base, I index) {
+    const double *p[8];
+    for (int lane = 0; lane < 8; lane++) p[lane] = base + index(lane);
+    const Double8 xy_even = four_rows(p[0], p[2], p[4], p[6]), xy_odd = four_rows(p[1], p[3], p[5], p[7]);
+    const Double8 yz_even = four_rows(p[0] + 1, p[2] + 1, p[4] + 1, p[6] + 1);
+    const Double8 yz_odd = four_rows(p[1] + 1, p[3] + 1, p[5] + 1, p[7] + 1);
+    return {RHEO_SHUFFLE8(xy_even, xy_odd, 0, 8, 2, 10, 4, 12, 6, 14),
+            RHEO_SHUFFLE8(xy_even, xy_odd, 1, 9, 3, 11, 5, 13, 7, 15),
+            RHEO_SHUFFLE8(yz_even, yz_odd, 1, 9, 3, 11, 5, 13, 7, 15)};
+  }
+  // Four vectors transposed, row[lane][k, k + 4) = (a, b, c, d)[lane]: pairs of rows as
+  // one register, written as two 256-bit halves (the apply loop's 128-bit reads never
+  // span two stores).
+  RHEO_LUBRICATION_INLINE static void store_rows(double (*row)[8], int k, Double8 a, Double8 b,
+                                                 Double8 c, Double8 d) {
+    const Double8 ab_lo = RHEO_SHUFFLE8(a, b, 0, 8, 2, 10, 4, 12, 6, 14);
+    const Double8 ab_hi = RHEO_SHUFFLE8(a, b, 1, 9, 3, 11, 5, 13, 7, 15);
+    const Double8 cd_lo = RHEO_SHUFFLE8(c, d, 0, 8, 2, 10, 4, 12, 6, 14);
+    const Double8 cd_hi = RHEO_SHUFFLE8(c, d, 1, 9, 3, 11, 5, 13, 7, 15);
+    const Double8 rows_of[4] = {RHEO_SHUFFLE8(ab_lo, cd_lo, 0, 1, 8, 9, 2, 3, 10, 11),     // 0, 2
+                                RHEO_SHUFFLE8(ab_hi, cd_hi, 0, 1, 8, 9, 2, 3, 10, 11),     // 1, 3
+                                RHEO_SHUFFLE8(ab_lo, cd_lo, 4, 5, 12, 13, 6, 7, 14, 15),   // 4, 6
+                                RHEO_SHUFFLE8(ab_hi, cd_hi, 4, 5, 12, 13, 6, 7, 14, 15)};  // 5, 7
+    for (int q = 0; q < 4; q++) {
+      const int lane = 4 * (q / 2) + q % 2;
+      std::memcpy(row[lane] + k, &rows_of[q], 4 * sizeof(double));
+      std::memcpy(row[lane + 2] + k, reinterpret_cast<const double *>(&rows_of[q]) + 4,
+                  4 * sizeof(double));
+    }
+  }
+  RHEO_LUBRICATION_INLINE static double get(Double8 v, int lane) { return v[lane]; }
+  // Lane masks as bits of an int (see less_lanes8).
+  RHEO_LUBRICATION_INLINE static int within(Double8 rsq, Double8 reach_sq, Double8 gap,
+                                            double h_cut) {
+    using rheo::lubrication::less_lanes8;
+    return less_lanes8(rsq, reach_sq) & less_lanes8(gap, Double8{} + h_cut);
+  }
+  RHEO_LUBRICATION_INLINE static Double8 as_bits(int m) { return bits_of_mask8(m); }
+  RHEO_LUBRICATION_INLINE static Double8 zero_unless(Double8 bits, Double8 v) {
+    return reinterpret_cast<Double8>(reinterpret_cast<Mask8>(bits) & reinterpret_cast<Mask8>(v));
+  }
+  RHEO_LUBRICATION_INLINE static Double8 sqrt(Double8 v) { return sqrt_lanes8(v); }
+  RHEO_LUBRICATION_INLINE static bool any(int m) { return m != 0; }
+};
+#undef RHEO_SHUFFLE8
+#endif
 }  // namespace
 
 /* ----------------------------------------------------------------------
@@ -627,12 +712,12 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   // each update are one 128-bit operation. No 128-bit read spans the two 256-bit halves
   // written by store_rows: such a read cannot be forwarded from the stores and waits for
   // them to reach the cache (it was the loop's hottest instruction).
-  alignas(32) double out[L::count][8];
-  alignas(32) double out_tjz[L::count];
+  alignas(64) double out[L::count][8];
+  alignas(64) double out_tjz[L::count];
   L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.torque_i.x, loads.torque_i.y);
   L::store_rows(out, 4, loads.torque_j.x, loads.torque_j.y, loads.force_i.z, loads.torque_i.z);
   L::store(out_tjz, loads.torque_j.z);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int lane = 0; lane < L::count; lane++) {
     const int i3 = c[lane].i3, jw3 = c[lane].jw3;
     const double *o = out[lane];
@@ -663,43 +748,59 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
     }
 }
 
-#if defined(RHEO_LUBRICATION_LANES)
-// The loads of close_[0, 4 m), four pairs at a time; returns 4 m. AVX2 without FMA: the
-// same IEEE operations as the double loop, so the same numbers (a lane out of reach adds
-// zero loads where the double loop skips the pair). close_ is in runs of one
-// type pair: four pairs whose first and last share it share the prefactors.
-__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int nclose)
+// The loads of close_[c0, c0 + L::count m), L::count pairs at a time; returns the end.
+// Vector lanes without FMA contraction: the same IEEE operations as the double loop, so
+// the same numbers (a lane out of reach adds zero loads where the double loop skips the
+// pair). close_ is in runs of one type pair: a group whose first and last pairs share it
+// shares the prefactors.
+template <class R>
+RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, int nclose)
 {
+  constexpr int lanes = Lanes<R>::count;
   const Candidate *close = close_.data();
-  // Blocks of up to 16 groups of four: the stages of a block first, in two passes
-  // (geometry: square root and 1/r; resistances: 1/h and the log), then their loads in
-  // order. Each pass is a short loop of independent chains, so the CPU overlaps several
-  // groups' chains (one pass of both was too long for that: the log's wait showed).
-  constexpr int block = 16;
-  CloseStage<Double4> stage[block];
+  // Blocks of 64 pairs: the stages of a block first, in two passes (geometry: square
+  // root and 1/r; resistances: 1/h and the log), then their loads in order. Each pass is
+  // a short loop of independent chains, so the CPU overlaps several groups' chains (one
+  // pass of both was too long for that: the log's wait showed).
+  constexpr int block = 64 / lanes;
+  CloseStage<R> stage[block];
   bool staged[block];
-  const int ngroups = nclose / 4;
+  const int ngroups = (nclose - c0) / lanes;
   for (int g0 = 0; g0 < ngroups; g0 += block) {
     const int nb = ngroups - g0 < block ? ngroups - g0 : block;
     for (int b = 0; b < nb; b++) {
-      const int c = 4 * (g0 + b);
-      staged[b] = close[c].k == close[c + 3].k ? close_pair_geometry<Double4, true>(c, stage[b])
-                                               : close_pair_geometry<Double4, false>(c, stage[b]);
+      const int c = c0 + lanes * (g0 + b);
+      staged[b] = close[c].k == close[c + lanes - 1].k
+          ? close_pair_geometry<R, true>(c, stage[b])
+          : close_pair_geometry<R, false>(c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
-      const int c = 4 * (g0 + b);
+      const int c = c0 + lanes * (g0 + b);
       if (!staged[b]) continue;
-      if (close[c].k == close[c + 3].k)
-        close_pair_resistances<Double4, true>(c, stage[b]);
+      if (close[c].k == close[c + lanes - 1].k)
+        close_pair_resistances<R, true>(c, stage[b]);
       else
-        close_pair_resistances<Double4, false>(c, stage[b]);
+        close_pair_resistances<R, false>(c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
-      const int c = 4 * (g0 + b);
-      if (staged[b]) close_pair_apply<Double4>(c, stage[b]);
+      const int c = c0 + lanes * (g0 + b);
+      if (staged[b]) close_pair_apply<R>(c, stage[b]);
     }
   }
-  return 4 * ngroups;
+  return c0 + lanes * ngroups;
+}
+
+#if defined(RHEO_LUBRICATION_LANES)
+__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int c0, int nclose)
+{
+  return close_pairs_in_blocks<Double4>(c0, nclose);
+}
+#endif
+#if defined(RHEO_LUBRICATION_LANES8)
+__attribute__((target("avx512f,avx512dq,avx512vl"))) int
+PairLubricateBmpoly::close_pair_loads_avx512(int nclose)
+{
+  return close_pairs_in_blocks<Double8>(0, nclose);
 }
 #endif
 
@@ -854,10 +955,14 @@ void PairLubricateBmpoly::compute_pair_terms(bool rebuild_close)
   for (size_t m = tabulated_candidates_; m < candidates_.size(); m++)
     own_radii_pair_loads(candidates[m]);
 
-  // The close list, four pairs at a time where the CPU has AVX2.
+  // The close list, eight pairs at a time where the CPU has AVX-512, then four where it
+  // has AVX2, then one: pair after pair in the list's order whichever the path.
   int c = 0;
+#if defined(RHEO_LUBRICATION_LANES8)
+  if (use_avx512_) c = close_pair_loads_avx512(nclose_);
+#endif
 #if defined(RHEO_LUBRICATION_LANES)
-  if (use_avx2_) c = close_pair_loads_avx2(nclose_);
+  if (use_avx2_) c = close_pair_loads_avx2(c, nclose_);
 #endif
   for (; c < nclose_; c++) close_pair_loads<double, false>(c);
 }
@@ -918,12 +1023,13 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
-// Atoms [0, 4 m) four at a time (AVX2, no FMA: the double loop's numbers); returns 4 m.
+// Atoms [i0, i0 + 4 m) four at a time (AVX2, no FMA: the double loop's numbers); returns
+// the end.
 // Only u_inf needs x, y and z apart (positions transposed in, u_inf back to rows): the
 // drag itself is a coefficient per atom times (v - u_inf) and (omega - omega_inf), done
 // on whole rows; the flow's numbers are stored four-wide, read as memory operands.
 template <bool measure_displacement>
-__attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlow &flow,
+__attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const DragFlow &flow,
                                                                    double &d2)
 {
   const double *x = rows<const double>(atom->x);
@@ -944,7 +1050,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlo
           Double4{w.y, w.z, w.x, w.y}, Double4{w.z, w.x, w.y, w.z}};
 #undef RHEO_FOUR
   Double4 r2_max{};
-  int i = 0;
+  int i = i0;
   for (; i + 3 < atom->nlocal; i += 4) {
     // The operations of drag_atoms<double>, atom by atom.
     Double4 px, py, pz;
@@ -979,6 +1085,96 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(const DragFlo
 }
 #endif
 
+#if defined(RHEO_LUBRICATION_LANES8)
+namespace {
+// Eight consecutive atoms' triples (24 doubles, three registers) as x, y and z lanes, and
+// back: two two-register permutations (vpermt2pd) per vector.
+#define RHEO_SHUFFLE8(a, b, ...) __builtin_shuffle(a, b, Index8{__VA_ARGS__})
+RHEO_LUBRICATION_INLINE void load_rows8(const double *p, Double8 &x, Double8 &y, Double8 &z) {
+  Double8 a, b, c;    // x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
+  std::memcpy(&a, p, sizeof a);
+  std::memcpy(&b, p + 8, sizeof b);
+  std::memcpy(&c, p + 16, sizeof c);
+  x = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 0, 3, 6, 9, 12, 15, 0, 0), c, 0, 1, 2, 3, 4, 5, 10, 13);
+  y = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 1, 4, 7, 10, 13, 0, 0, 0), c, 0, 1, 2, 3, 4, 8, 11, 14);
+  z = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 2, 5, 8, 11, 14, 0, 0, 0), c, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+RHEO_LUBRICATION_INLINE void rows_of8(Double8 x, Double8 y, Double8 z, Double8 &a, Double8 &b,
+                                      Double8 &c) {
+  a = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 8, 0, 1, 9, 0, 2, 10), z, 0, 1, 8, 3, 4, 9, 6, 7);
+  b = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 3, 11, 0, 4, 12, 0, 5), z, 10, 1, 2, 11, 4, 5, 12, 7);
+  c = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 13, 0, 6, 14, 0, 7, 15, 0), z, 0, 13, 2, 3, 14, 5, 6, 15);
+}
+// One number per atom spread over the eight atoms' rows (vpermpd).
+RHEO_LUBRICATION_INLINE void spread_over_rows8(Double8 v, Double8 &a, Double8 &b, Double8 &c) {
+  a = __builtin_shuffle(v, Index8{0, 0, 0, 1, 1, 1, 2, 2});
+  b = __builtin_shuffle(v, Index8{2, 3, 3, 3, 4, 4, 4, 5});
+  c = __builtin_shuffle(v, Index8{5, 5, 6, 6, 6, 7, 7, 7});
+}
+#undef RHEO_SHUFFLE8
+RHEO_LUBRICATION_INLINE Double8 load8(const double *p) {
+  Double8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+RHEO_LUBRICATION_INLINE void store8(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
+}  // namespace
+
+// Atoms [0, 8 m) eight at a time, as drag_avx2 (the same operations per atom); returns 8 m.
+template <bool measure_displacement>
+__attribute__((target("avx512f,avx512dq,avx512vl"))) int
+PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
+{
+  const double *x = rows<const double>(atom->x);
+  const double *v = rows<const double>(atom->v);
+  const double *omega = rows<const double>(atom->omega);
+  double *f = rows<double>(atom->f);
+  double *torque = rows<double>(atom->torque);
+  const double *radius = atom->radius;
+  const double *x0 = x_at_close_build_.data();
+  const auto &g = flow.gradient;
+  const Vec3 &w = flow.omega_inf;
+  const Double8 g00 = Double8{} + g[0][0], g01 = Double8{} + g[0][1], g02 = Double8{} + g[0][2];
+  const Double8 g11 = Double8{} + g[1][1], g12 = Double8{} + g[1][2], g22 = Double8{} + g[2][2];
+  const Double8 lo_x = Double8{} + flow.lo.x, lo_y = Double8{} + flow.lo.y, lo_z = Double8{} + flow.lo.z;
+  const Double8 u_x = Double8{} + flow.u_lo.x, u_y = Double8{} + flow.u_lo.y, u_z = Double8{} + flow.u_lo.z;
+  Double8 w_a, w_b, w_c;    // omega_inf over the rows of eight atoms
+  rows_of8(Double8{} + w.x, Double8{} + w.y, Double8{} + w.z, w_a, w_b, w_c);
+  Double8 r2_max{};
+  int i = 0;
+  for (; i + 7 < atom->nlocal; i += 8) {
+    Double8 px, py, pz;
+    load_rows8(x + 3 * i, px, py, pz);
+    const Double8 dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
+    Double8 ua, ub, uc;    // u_inf
+    rows_of8(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
+             ua, ub, uc);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(load8(radius + i), lub_.viscosity);
+    Double8 ta, tb, tc, ra, rb, rc;
+    spread_over_rows8(drag.translation, ta, tb, tc);
+    spread_over_rows8(drag.rotation, ra, rb, rc);
+    double *fi = f + 3 * i, *ti = torque + 3 * i;
+    const double *vi = v + 3 * i, *wi = omega + 3 * i;
+    store8(fi, load8(fi) + ta * (load8(vi) - ua));
+    store8(fi + 8, load8(fi + 8) + tb * (load8(vi + 8) - ub));
+    store8(fi + 16, load8(fi + 16) + tc * (load8(vi + 16) - uc));
+    store8(ti, load8(ti) + ra * (load8(wi) - w_a));
+    store8(ti + 8, load8(ti + 8) + rb * (load8(wi + 8) - w_b));
+    store8(ti + 16, load8(ti + 16) + rc * (load8(wi + 16) - w_c));
+    if (measure_displacement) {
+      Double8 qx, qy, qz;
+      load_rows8(x0 + 3 * i, qx, qy, qz);
+      const Double8 ex = px - qx, ey = py - qy, ez = pz - qz;
+      const Double8 r2 = ex * ex + ey * ey + ez * ez;
+      r2_max = r2 > r2_max ? r2 : r2_max;
+    }
+  }
+  if (measure_displacement)
+    for (int lane = 0; lane < 8; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
+  return i;
+}
+#endif
+
 template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
 {
   const int nlocal = atom->nlocal;
@@ -1001,7 +1197,10 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
   double d2 = 0;
   int i = 0;
 #if defined(RHEO_LUBRICATION_LANES)
-  if (use_avx2_) i = drag_avx2<measure_displacement>(flow, d2);
+#if defined(RHEO_LUBRICATION_LANES8)
+  if (use_avx512_) i = drag_avx512<measure_displacement>(flow, d2);
+#endif
+  if (use_avx2_) i = drag_avx2<measure_displacement>(i, flow, d2);
 #endif
   for (; i < nlocal; i++) drag_atoms<double, measure_displacement>(i, flow, d2);
 

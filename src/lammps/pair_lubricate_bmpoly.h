@@ -108,7 +108,7 @@ class PairLubricateBmpoly : public Pair {
   template <class R, bool one_type_pair> void close_pair_loads(int c);
   // close_pair_loads in three parts: the geometry (square root, 1/r), false if no lane is
   // within reach; the resistances (1/h, log), zero for lanes out of reach; then the loads.
-  // The AVX2 loop runs each of the first two over a block of pairs before the next, so
+  // The vector loops run each of the first two over a block of pairs before the next, so
   // that the dependency chains of different pairs overlap.
   template <class R> struct CloseStage {
     rheo::lubrication::PairResistanceT<R> resistance;
@@ -119,10 +119,13 @@ class PairLubricateBmpoly : public Pair {
   template <class R, bool one_type_pair> bool close_pair_geometry(int c, CloseStage<R> &s);
   template <class R, bool one_type_pair> void close_pair_resistances(int c, CloseStage<R> &s);
   template <class R> void close_pair_apply(int c, const CloseStage<R> &s);
-  int close_pair_loads_avx2(int nclose);
+  template <class R> int close_pairs_in_blocks(int c0, int nclose);
+  int close_pair_loads_avx2(int c0, int nclose);
+  int close_pair_loads_avx512(int nclose);
   int filter_avx2(int &nclose, const double *reach_sq);
   void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
+  bool use_avx512_ = false;    // and AVX-512 F, DQ, VL
   // Adds the drag; returns the largest squared displacement of an owned atom since the
   // candidates were gathered when asked to measure it (one loop over the atoms).
   template <bool measure_displacement> double compute_drag();
@@ -132,7 +135,8 @@ class PairLubricateBmpoly : public Pair {
   };
   template <class R, bool measure_displacement>
   void drag_atoms(int i0, const DragFlow &flow, double &d2);
-  template <bool measure_displacement> int drag_avx2(const DragFlow &flow, double &d2);
+  template <bool measure_displacement> int drag_avx2(int i0, const DragFlow &flow, double &d2);
+  template <bool measure_displacement> int drag_avx512(const DragFlow &flow, double &d2);
 };
 
 }    // namespace LAMMPS_NS

@@ -232,6 +232,29 @@ TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
   }
 }
 
+TEST(PairLubricateBmpoly, EightPairLanesGiveTheDoubleLoopsNumbers) {
+  // The AVX-512 loop (eight close pairs at a time, then four, then one) does the double
+  // loop's operations in the same order, without FMA contraction: bit for bit the same
+  // loads as the double loop and as the AVX2 loop.
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||
+      !__builtin_cpu_supports("avx512vl"))
+    GTEST_SKIP() << "no AVX-512 F/DQ/VL on this CPU";
+  if (getenv("RHEO_BMPOLY_NO_AVX512") || getenv("RHEO_BMPOLY_NO_AVX2"))
+    GTEST_SKIP() << "vector paths switched off by the environment";
+  for (const auto& lines : {kLubricationOnly, kGranularFirst}) {
+    const Loads lanes8 = packing_loads("off", lines);
+    setenv("RHEO_BMPOLY_NO_AVX512", "1", 1);
+    const Loads lanes4 = packing_loads("off", lines);
+    setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
+    const Loads scalar = packing_loads("off", lines);
+    unsetenv("RHEO_BMPOLY_NO_AVX2");
+    unsetenv("RHEO_BMPOLY_NO_AVX512");
+    ASSERT_GT(max_abs(lanes8), 1e-4);
+    EXPECT_EQ(max_difference(lanes8, scalar), 0.0);
+    EXPECT_EQ(max_difference(lanes8, lanes4), 0.0);
+  }
+}
+
 TEST(PairLubricateBmpoly, DiluteStressIsEinsteinStressletSum) {
   // 40 spheres of radius 1 in a box of side 40 (phi = 0.0026), placed on a lattice so that
   // no gap is below h_cut: the pair virial is then exactly the stresslet sum,
