@@ -171,33 +171,33 @@ TEST(AutoTimestep, SqueezeResistanceMatchesReferenceTable) {
 
 TEST(AutoTimestep, LubricationBoundForTheSeed) {
   // Seed parameters (eta_f = 0.1): 0.6 m_eff / X_A of the 1-1 pair = 0.6 * 2.0944 / 474.17
-  // = 2.6502e-3 is above t_c / 25 = pi sqrt(2.0944 / 1e4) / 25 = 1.8186e-3 -> 1.81e-3:
-  // the contact binds, 18.1 x the seed's 1e-4.
+  // = 2.6502e-3 -> 2.65e-3, just below t_c / 17 = pi sqrt(2.0944 / 1e4) / 17 = 2.6744e-3:
+  // 26.5 x the seed's 1e-4.
   DimensionlessPoint p = seed_point();
   p.timestep.reset();
   p.creation_timestep.reset();
   p.creation_time.reset();
   const LammpsSettings s = map_to_lammps(p);
-  EXPECT_NEAR(s.timestep, 1.81e-3, 1e-15);
-  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00181");
+  EXPECT_NEAR(s.timestep, 2.65e-3, 1e-15);
+  EXPECT_EQ(fmt::format("{:.6g}", s.timestep), "0.00265");
   // "auto" creation resolves only the small-small contact: pi sqrt(2.0944 / 1e4) / 50.
   EXPECT_NEAR(s.create_timestep, 9.0930e-4, 1e-8);
   // ... for 10 relaxation times 2 m / (6 pi eta_f a) of the large sphere: 10 * 2 *
   // 11.4940 / 2.63894 = 87.111 time units.
   EXPECT_NEAR(s.create_duration, 87.1111, 1e-4);
   EXPECT_EQ(s.create_steps, 95800);                 // 87.111 / 9.0930e-4
-  EXPECT_EQ(s.run_steps, 1657459);                  // 3 / (1e-3 * 1.81e-3)
+  EXPECT_EQ(s.run_steps, 1132075);                  // 3 / (1e-3 * 2.65e-3)
   // Stability limit: min(0.8 * 4.4170e-3 = 3.5336e-3, t_c / 12.5 = 3.6372e-3).
   EXPECT_NEAR(s.stability_timestep, 3.5336e-3, 1e-7);
 }
 
 TEST(AutoTimestep, ContactBoundWhenFluidIsThin) {
-  // Stokes number 10: eta_f = 1e-4, lubrication bound 1.77, drag bound 0.1 * 4.18879 /
-  // (6 pi 1e-4) = 222; contact time of the 1-1 pair / 25 = 1.8186e-3 -> 1.81e-3.
+  // Stokes number 10: eta_f = 1e-4, lubrication bound 2.65, drag bound 0.1 * 4.18879 /
+  // (6 pi 1e-4) = 222; contact time of the 1-1 pair / 17 = 2.6744e-3 -> 2.67e-3.
   DimensionlessPoint p = seed_point();
   p.stokes_number = 10;
   p.timestep.reset();
-  EXPECT_NEAR(map_to_lammps(p).timestep, 1.81e-3, 1e-15);
+  EXPECT_NEAR(map_to_lammps(p).timestep, 2.67e-3, 1e-15);
 }
 
 TEST(AutoTimestep, LubricationBoundForTheDemo) {

@@ -39,16 +39,17 @@ TimeScales time_scales(const TimestepScales& scales);
 // Measured safety factors (docs/numerics.md, "Timestep": paired trajectories from one
 // state, bench/timestep_pairs). Bias of eta_r <= 0.2 % up to 0.6 m_eff/X_A at phi
 // 0.5-0.64, no negative stress sample; 0.8 m_eff/X_A has the first negative samples from
-// phi 0.58 and drifts by -8.6 % at 0.62; 1.2 is unstable everywhere; t_c/13 was still
-// accurate where contacts bind (Stokes number 1).
+// phi 0.58 and drifts by -8.6 % at 0.62; 1.2 is unstable everywhere. Contacts the same
+// way: t_c/17 within 0.11 % (seed parameters, phi 0.5 and 0.58), t_c/13 has the first
+// negative samples (seed, phi 0.58).
 constexpr double kLubricationAccuracyFraction = 0.6;    // auto: dt = 0.6 m_eff/X_A
-constexpr double kContactAccuracyFraction = 1.0 / 25;   // auto: dt <= t_c / 25
+constexpr double kContactAccuracyFraction = 1.0 / 17;   // auto: dt <= t_c / 17
 constexpr double kDragAccuracyFraction = 0.1;           // auto: dt <= 0.1 m / 6 pi eta a
 constexpr double kLubricationStabilityFraction = 0.8;   // refused above 0.8 m_eff/X_A
 constexpr double kContactStabilityFraction = 1.0 / 12.5; // refused above t_c / 12.5
 constexpr double kDragStabilityFraction = 1.0;          // refused above m / 6 pi eta a
 
-// dt = min(0.6 m_eff/X_A, t_c/25, 0.1 m/(6 pi eta a)), rounded down to 3 significant
+// dt = min(0.6 m_eff/X_A, t_c/17, 0.1 m/(6 pi eta a)), rounded down to 3 significant
 // digits so the rendered input holds exactly this value.
 double auto_timestep(const TimestepScales& scales);
 

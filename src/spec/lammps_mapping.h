@@ -28,7 +28,7 @@ inline constexpr double kCreatePhi = 0.3;
 inline constexpr double kSettleFraction = 0.5;
 // "auto" creation timestep: this fraction of the small-small contact time (the usual DEM
 // resolution; the creation has neither lubrication nor a measured stress). Not the shear
-// run's t_c/25: random insertion starts with near-coincident pairs, and at t_c/25 their
+// run's t_c/17: random insertion starts with near-coincident pairs, and at t_c/25 their
 // first push-apart gains energy (mu = 0, phi = 0.5: kinetic energy 3e5 per atom).
 inline constexpr double kCreationContactFraction = 1.0 / 50;
 // Largest contact overlap (units of the small radius a) a created packing may keep.
