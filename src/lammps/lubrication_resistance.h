@@ -149,13 +149,17 @@ RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
 inline int less_lanes8(Double8 a, Double8 b) { return __builtin_ia32_cmppd512_mask(a, b, 0x11, 0xff, 4); }
 inline int at_most_lanes8(Double8 a, Double8 b) { return __builtin_ia32_cmppd512_mask(a, b, 0x12, 0xff, 4); }
 inline Double8 larger_lanes8(Double8 a, Double8 b) { return __builtin_ia32_maxpd512_mask(a, b, a, 0xff, 4); }
+// v in every lane, -0.0 included (Double8{} + v would make it +0.0), by one vbroadcastsd:
+// GCC 12 builds Double8{v, v, ...} in the pair loop by eight masked broadcasts.
+typedef double Two __attribute__((vector_size(16)));    // the broadcast's source
+inline Double8 broadcast8(double v) { return __builtin_ia32_broadcastsd512(Two{v, v}, Double8{}, 0xff); }
 #pragma GCC pop_options
 // Eight lanes: the same bits and operations. AVX-512 has the 64-bit arithmetic shift
 // (vpsraq) and the integer-to-double conversion (vcvtqq2pd, exact for k): the scalar
 // version's own steps.
 RHEO_LUBRICATION_INLINE Double8 log_positive(Double8 x) {
   const Bits8 bits = reinterpret_cast<Bits8>(x);
-  const Double8 lo = Double8{} + DBL_MIN, hi = Double8{} + DBL_MAX;
+  const Double8 lo = broadcast8(DBL_MIN), hi = broadcast8(DBL_MAX);
   if ((at_most_lanes8(lo, x) & at_most_lanes8(x, hi)) != 0xff) {
     Double8 y;
     for (int lane = 0; lane < 8; lane++) y[lane] = log_positive(x[lane]);
@@ -255,7 +259,7 @@ RHEO_LUBRICATION_INLINE Double4 larger(Double4 a, double b) {
 #endif
 #if defined(RHEO_LUBRICATION_LANES8)
 RHEO_LUBRICATION_INLINE Double8 larger(Double8 a, double b) {
-  return larger_lanes8(a, Double8{} + b);
+  return larger_lanes8(a, broadcast8(b));
 }
 #endif
 

@@ -537,6 +537,7 @@ RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(c
 #if defined(RHEO_LUBRICATION_LANES8)
 using rheo::lubrication::Double8;
 using rheo::lubrication::Mask8;
+using rheo::lubrication::broadcast8;
 typedef long long Index8 __attribute__((vector_size(64)));
 #define RHEO_SHUFFLE8(a, b, ...) __builtin_shuffle(a, b, Index8{__VA_ARGS__})
 // vsqrtpd, vpmovm2q and the 128-bit inserts from memory, for the AVX-512 loop (declared
@@ -561,7 +562,7 @@ template <> struct Lanes<Double8> {
   template <class G> RHEO_LUBRICATION_INLINE static Double8 gather(G g) {
     return Double8{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7)};
   }
-  RHEO_LUBRICATION_INLINE static Double8 broadcast(double v) { return Double8{} + v; }
+  RHEO_LUBRICATION_INLINE static Double8 broadcast(double v) { return rheo::lubrication::broadcast8(v); }
   RHEO_LUBRICATION_INLINE static void store(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
   // The rows (x, y, z) at offsets index(0..7) of base as x, y and z lanes: (x, y) and
   // (y, z) of four atoms per register, unpacked into x, y and z.
@@ -601,7 +602,7 @@ template <> struct Lanes<Double8> {
   RHEO_LUBRICATION_INLINE static int within(Double8 rsq, Double8 reach_sq, Double8 gap,
                                             double h_cut) {
     using rheo::lubrication::less_lanes8;
-    return less_lanes8(rsq, reach_sq) & less_lanes8(gap, Double8{} + h_cut);
+    return less_lanes8(rsq, reach_sq) & less_lanes8(gap, broadcast8(h_cut));
   }
   RHEO_LUBRICATION_INLINE static Double8 as_bits(int m) { return bits_of_mask8(m); }
   RHEO_LUBRICATION_INLINE static Double8 zero_unless(Double8 bits, Double8 v) {
@@ -1134,12 +1135,12 @@ PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
   const double *x0 = x_at_close_build_.data();
   const auto &g = flow.gradient;
   const Vec3 &w = flow.omega_inf;
-  const Double8 g00 = Double8{} + g[0][0], g01 = Double8{} + g[0][1], g02 = Double8{} + g[0][2];
-  const Double8 g11 = Double8{} + g[1][1], g12 = Double8{} + g[1][2], g22 = Double8{} + g[2][2];
-  const Double8 lo_x = Double8{} + flow.lo.x, lo_y = Double8{} + flow.lo.y, lo_z = Double8{} + flow.lo.z;
-  const Double8 u_x = Double8{} + flow.u_lo.x, u_y = Double8{} + flow.u_lo.y, u_z = Double8{} + flow.u_lo.z;
+  const Double8 g00 = broadcast8(g[0][0]), g01 = broadcast8(g[0][1]), g02 = broadcast8(g[0][2]);
+  const Double8 g11 = broadcast8(g[1][1]), g12 = broadcast8(g[1][2]), g22 = broadcast8(g[2][2]);
+  const Double8 lo_x = broadcast8(flow.lo.x), lo_y = broadcast8(flow.lo.y), lo_z = broadcast8(flow.lo.z);
+  const Double8 u_x = broadcast8(flow.u_lo.x), u_y = broadcast8(flow.u_lo.y), u_z = broadcast8(flow.u_lo.z);
   Double8 w_a, w_b, w_c;    // omega_inf over the rows of eight atoms
-  rows_of8(Double8{} + w.x, Double8{} + w.y, Double8{} + w.z, w_a, w_b, w_c);
+  rows_of8(broadcast8(w.x), broadcast8(w.y), broadcast8(w.z), w_a, w_b, w_c);
   Double8 r2_max{};
   int i = 0;
   for (; i + 7 < atom->nlocal; i += 8) {
