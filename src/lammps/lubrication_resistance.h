@@ -23,8 +23,9 @@
 namespace rheo::lubrication {
 
 // The per-pair functions are templates on the number type R: double, or Double4 / Double8
-// (four / eight pairs, one per lane) for the pair style's loops. Each lane does the operations of the double version in the same order, so the
-// numbers are the same bit for bit.
+// (four / eight pairs, one per lane) for the pair style's loops. Each lane does the
+// operations of the double version in the same order, so the numbers are the same bit
+// for bit.
 template <class R> struct Vec3T {
   R x{}, y{}, z{};
 };
@@ -143,7 +144,8 @@ RHEO_LUBRICATION_INLINE Double4 log_positive(Double4 x) {
 #if defined(RHEO_LUBRICATION_LANES8)
 // Eight-lane comparisons into a mask register (vcmppd), one bit per lane, and the larger
 // of two (vmaxpd: a > b ? a : b, NaN and zeros included). GCC 12 compiles the generic
-// vector comparisons and ?: of 512-bit vectors lane by lane. Declared as any_lane above.
+// vector comparisons and ?: of 512-bit vectors lane by lane. Not always_inline, as
+// any_lane above: inlined into the AVX-512 loops that reach them.
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl")
 inline int less_lanes8(Double8 a, Double8 b) { return __builtin_ia32_cmppd512_mask(a, b, 0x11, 0xff, 4); }
