@@ -6,7 +6,9 @@
 source "$(dirname "$0")/lib.sh"
 
 db="$WORK/main.db"
-tiny_spec "$WORK/spec.json" kill "[0.40, 0.42, 0.43, 0.44]" 0.05
+# Strain 0.3: the point must still run when it is killed (creation ~0.5 s, shear ~0.4 s
+# here; with 0.05 it ended within the second below once the numerics got faster).
+tiny_spec "$WORK/spec.json" kill "[0.40, 0.42, 0.43, 0.44]" 0.3
 "$BIN" run "$WORK/spec.json" --db "$db" --task-store --task 0 --of 2 > "$WORK/first.out" 2>&1 &
 pid=$!
 for _ in $(seq 1 600); do
@@ -14,8 +16,8 @@ for _ in $(seq 1 600); do
   sleep 0.1
 done
 grep -q "^\[2/2\].*started" "$WORK/first.out" || fail "second point never started: $(cat "$WORK/first.out")"
-sleep 1
-kill -9 "$pid"
+sleep 0.3
+kill -9 "$pid" || fail "the task ended before it was killed (make its points longer)"
 wait "$pid" 2>/dev/null || true
 sleep 0.5
 pgrep -f "rheo-campaign-lammps worker $WORK" >/dev/null && fail "a worker outlived its task"
