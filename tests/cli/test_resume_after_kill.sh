@@ -3,17 +3,18 @@
 source "$(dirname "$0")/lib.sh"
 
 db="$WORK/resume.db"
-tiny_spec "$WORK/spec.json" resume "[0.45, 0.5, 0.55]" 0.03
+# Strain 0.3 so that the run is still going 1 s after its second point started.
+tiny_spec "$WORK/spec.json" resume "[0.45, 0.5, 0.55]" 0.3
 "$BIN" run "$WORK/spec.json" --db "$db" --jobs 1 > "$WORK/first.out" 2>&1 &
 pid=$!
 # Wait until the second point's shear run has written rows, then kill without warning.
 for _ in $(seq 1 600); do
   if grep -q "^\[2/3\].*started" "$WORK/first.out" 2>/dev/null; then
-    sleep 2; break
+    sleep 1; break
   fi
   sleep 0.2
 done
-kill -9 "$pid"
+kill -9 "$pid" || fail "the run ended before it was killed (make its points longer)"
 wait "$pid" 2>/dev/null || true
 sleep 0.5
 pgrep -f "rheo-campaign-lammps worker $WORK" >/dev/null && fail "a worker outlived its orchestrator"
