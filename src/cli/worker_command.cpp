@@ -25,6 +25,7 @@
 #include "analysis/rheology_quantities.h"
 #include "cli/commands.h"
 #include "lammps/lammps_session.h"
+#include "run/chunk_stopping.h"
 #include "run/log_parser.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
@@ -123,24 +124,12 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
         const auto run = analysis::analyse_run(series, s.shear_rate, s.fluid_viscosity);
         eta_r = run.quantities.eta_r.mean;
         rel_error = std::abs(run.quantities.eta_r.std_error / eta_r);
-        const double retained = std::max(strain - run.steady_state.cut_strain, 0.1 * strain);
-        if (std::isfinite(rel_error) && rel_error <= point.target_error &&
-            !run.steady_state.no_plateau) {
-          reason = "target_error_met";
-          decision = 1;
-        } else if (strain + 0.5 * strain_per_step >= max_strain * (1 - 1e-9)) {
-          reason = "max_strain_reached";
-          decision = 1;
-        } else {
-          // Error ~ 1/sqrt(retained strain): the strain still needed, at least 10 % more,
-          // at most what max_strain leaves.
-          // Without a plateau yet (too short to resolve the correlation time), half again.
-          double needed = std::isfinite(rel_error) && !run.steady_state.no_plateau
-                              ? retained * (std::pow(rel_error / point.target_error, 2) - 1)
-                              : 0.5 * strain;
-          needed = std::clamp(needed * 1.1, 0.1 * point.strain, max_strain - strain);
-          next_strain = needed;
-        }
+        const ChunkDecision next = decide_after_chunk(
+            {strain, run.steady_state.cut_strain, rel_error, run.steady_state.no_plateau},
+            {point.target_error, max_strain, point.strain}, strain_per_step);
+        decision = next.stop ? 1 : 0;
+        reason = next.reason;
+        next_strain = next.next_strain;
       }
       std::printf("chunk %d: strain %.3f, eta_r %.4g, relative error %.3g (target %.3g)%s\n",
                   chunks, strain, eta_r, rel_error, point.target_error,
