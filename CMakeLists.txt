@@ -54,9 +54,13 @@ target_compile_definitions(rheo_lammps PRIVATE LAMMPS_SMALLBIG)
 target_link_libraries(rheo_lammps PUBLIC LAMMPS::lammps MPI::MPI_CXX)
 # The pair style's loops only: -O3, and no errno or trap semantics for its sqrt and
 # divisions (same results: no -ffast-math, no -march; AVX2 or AVX-512 is chosen at run
-# time). No FMA contraction (AVX-512 has FMA): every path rounds a * b + c twice.
+# time). No FMA contraction by the compiler: the fused multiply-adds are written out
+# (lubrication_resistance.h), so every path rounds at the same places. The same for the
+# test that compares the paths bit for bit.
 set_source_files_properties(src/lammps/pair_lubricate_bmpoly.cpp PROPERTIES
     COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(tests/test_lubrication_resistance.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
 
 # Two executables: rheo-campaign (every command; no LAMMPS or MPI, so that the
 # orchestrator, merge and status start in milliseconds) and rheo-campaign-lammps next to

@@ -322,7 +322,7 @@ TEST(LubricationResistance, LogPositiveMatchesStdLog) {
 
 #if defined(RHEO_LUBRICATION_LANES)
 // Four lanes (the pair style's AVX2 loop) give the double version's numbers bit for bit.
-__attribute__((target("avx2"))) void expect_lanes_match(const std::vector<double>& gaps) {
+__attribute__((target("avx2,fma"))) void expect_lanes_match(const std::vector<double>& gaps) {
   const PairPrefactors p = pair_prefactors(1.4, 1, settings());
   for (size_t g = 0; g + 3 < gaps.size(); g += 4) {
     const Double4 gap{gaps[g], gaps[g + 1], gaps[g + 2], gaps[g + 3]};
@@ -356,7 +356,8 @@ __attribute__((target("avx2"))) void expect_lanes_match(const std::vector<double
 }
 
 TEST(LubricationResistance, FourLanesMatchDoubleBitForBit) {
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
+    GTEST_SKIP() << "no AVX2 and FMA on this CPU";
   std::vector<double> gaps;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-0.01, kHCut);    // clamped and open gaps
@@ -366,11 +367,9 @@ TEST(LubricationResistance, FourLanesMatchDoubleBitForBit) {
 #endif
 
 #if defined(RHEO_LUBRICATION_LANES8)
-// Eight lanes (the pair style's AVX-512 loop) likewise, every coefficient and load. This
-// file is compiled without -ffp-contract=off, and AVX-512 has FMA: contraction is
-// switched off here as in the pair style's source.
-#pragma GCC push_options
-#pragma GCC optimize("fp-contract=off")
+// Eight lanes (the pair style's AVX-512 loop) likewise, every coefficient and load. (This
+// file is compiled with -ffp-contract=off, as the pair style's source: the only fused
+// multiply-adds are the written ones.)
 __attribute__((target("avx512f,avx512dq,avx512vl"))) void expect_eight_lanes_match(
     const std::vector<double>& gaps, double ai, double aj) {
   const PairPrefactors p = pair_prefactors(ai, aj, settings());
@@ -422,7 +421,6 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void expect_eight_lanes_mat
                 (std::isnan(log_odd[lane]) && std::isnan(log_positive(odd[lane]))))
         << "x = " << odd[lane];
 }
-#pragma GCC pop_options
 
 TEST(LubricationResistance, EightLanesMatchDoubleBitForBit) {
   if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||

@@ -66,6 +66,42 @@ typedef long long Mask8 __attribute__((vector_size(64)));    // comparisons, sig
 #endif
 #endif
 
+// a * b + c and a * b - c rounded once (fused multiply-add), written out wherever the
+// formulas have that shape. The compiler's own contraction stays off
+// (-ffp-contract=off), so every path (double, four and eight lanes) rounds at the same
+// places: the same numbers bit for bit. Fused, the close-pair loop retires ~18 % fewer
+// instructions. The double version is a libm call where the CPU target lacks FMA (the
+// double loops, on a CPU without AVX2 and FMA) and one instruction in the vector loops.
+RHEO_LUBRICATION_INLINE double mul_add(double a, double b, double c) { return __builtin_fma(a, b, c); }
+RHEO_LUBRICATION_INLINE double mul_sub(double a, double b, double c) { return __builtin_fma(a, b, -c); }
+// A constant in every lane (the double version: itself).
+template <class R> RHEO_LUBRICATION_INLINE R splat(double v) { return v; }
+#if defined(RHEO_LUBRICATION_LANES)
+template <> RHEO_LUBRICATION_INLINE Double4 splat<Double4>(double v) { return Double4{v, v, v, v}; }
+#if !defined(__clang__)
+// The FMA builtins exist only for FMA targets: declared so here (not always_inline, as
+// any_lane below) and inlined into the AVX2 loops, which are compiled for AVX2 and FMA.
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+inline Double4 mul_add(Double4 a, Double4 b, Double4 c) { return __builtin_ia32_vfmaddpd256(a, b, c); }
+inline Double4 mul_sub(Double4 a, Double4 b, Double4 c) { return __builtin_ia32_vfmsubpd256(a, b, c); }
+#pragma GCC pop_options
+#else
+RHEO_LUBRICATION_INLINE Double4 mul_add(Double4 a, Double4 b, Double4 c) {
+  return Double4{mul_add(a[0], b[0], c[0]), mul_add(a[1], b[1], c[1]), mul_add(a[2], b[2], c[2]),
+                 mul_add(a[3], b[3], c[3])};
+}
+RHEO_LUBRICATION_INLINE Double4 mul_sub(Double4 a, Double4 b, Double4 c) { return mul_add(a, b, -c); }
+#endif
+#endif
+#if defined(RHEO_LUBRICATION_LANES8)
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl")
+inline Double8 mul_add(Double8 a, Double8 b, Double8 c) { return __builtin_ia32_vfmaddpd512_mask(a, b, c, 0xff, 4); }
+inline Double8 mul_sub(Double8 a, Double8 b, Double8 c) { return __builtin_ia32_vfmsubpd512_mask(a, b, c, 0xff, 4); }
+#pragma GCC pop_options
+#endif
+
 // Natural logarithm of a positive normal number, for the ln h of every close pair:
 // inline, because a libm call in the pair loop clobbers every vector register around it,
 // and about 35 instructions. x = 2^k m with m in [sqrt(1/2), sqrt(2)) read from the bits
@@ -80,12 +116,14 @@ template <class R> RHEO_LUBRICATION_INLINE R log_of_reduced(R m, R k) {
   // dependent multiply-adds were the pair loop's longest latency chain.
   const R z2 = z * z;
   const R z4 = z2 * z2;
-  const R q0 = z * (1.0 / 3) + 1.0, q1 = z * (1.0 / 7) + 1.0 / 5;
-  const R q2 = z * (1.0 / 11) + 1.0 / 9, q3 = z * (1.0 / 15) + 1.0 / 13;
-  const R r0 = z2 * q1 + q0, r1 = z2 * q3 + q2;
-  const R p = z4 * (z4 * (1.0 / 17) + r1) + r0;
+#define RHEO_C(v) splat<R>(v)
+  const R q0 = mul_add(z, RHEO_C(1.0 / 3), RHEO_C(1.0)), q1 = mul_add(z, RHEO_C(1.0 / 7), RHEO_C(1.0 / 5));
+  const R q2 = mul_add(z, RHEO_C(1.0 / 11), RHEO_C(1.0 / 9)), q3 = mul_add(z, RHEO_C(1.0 / 15), RHEO_C(1.0 / 13));
+  const R r0 = mul_add(z2, q1, q0), r1 = mul_add(z2, q3, q2);
+  const R p = mul_add(z4, mul_add(z4, RHEO_C(1.0 / 17), r1), r0);
   constexpr double ln2 = 0.693147180559945309417;
-  return k * ln2 + (s + s) * p;
+  return mul_add(k, RHEO_C(ln2), (s + s) * p);    // k ln 2 unrounded
+#undef RHEO_C
 }
 
 RHEO_LUBRICATION_INLINE double log_positive(double x) {
@@ -156,6 +194,7 @@ inline Double8 larger_lanes8(Double8 a, Double8 b) { return __builtin_ia32_maxpd
 typedef double Two __attribute__((vector_size(16)));    // the broadcast's source
 inline Double8 broadcast8(double v) { return __builtin_ia32_broadcastsd512(Two{v, v}, Double8{}, 0xff); }
 #pragma GCC pop_options
+template <> RHEO_LUBRICATION_INLINE Double8 splat<Double8>(double v) { return broadcast8(v); }
 // Eight lanes: the same bits and operations. AVX-512 has the 64-bit arithmetic shift
 // (vpsraq) and the integer-to-double conversion (vcvtqq2pd, exact for k): the scalar
 // version's own steps.
@@ -275,7 +314,7 @@ RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefa
   r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
   const R log_xi = p.log_half_radius_sum - log_positive(h);  // ln(1/xi)
-  r.x_a += p.xa_log * log_xi;
+  r.x_a = mul_add(p.xa_log, log_xi, r.x_a);
   r.y_a = p.ya_log * log_xi;
   r.y_b_i = p.yb_i_log * log_xi;
   r.y_b_j = p.yb_j_log * log_xi;
@@ -313,6 +352,22 @@ template <class R> struct PairLoadsT {
 };
 using PairLoads = PairLoadsT<double>;
 
+// a.b and a x b with each product fused into the sum that follows it (one rounding).
+template <class R> RHEO_LUBRICATION_INLINE R dot_fused(Vec3T<R> a, Vec3T<R> b) {
+  return mul_add(a.z, b.z, mul_add(a.y, b.y, a.x * b.x));
+}
+template <class R> RHEO_LUBRICATION_INLINE Vec3T<R> cross_fused(Vec3T<R> a, Vec3T<R> b) {
+  return {mul_sub(a.y, b.z, a.z * b.y), mul_sub(a.z, b.x, a.x * b.z), mul_sub(a.x, b.y, a.y * b.x)};
+}
+// One torque of pair_loads: Y_B (du x n) - (c_i w_i + c_j w_j) + t_n n, t_n = c_i w_i.n + c_j w_j.n.
+template <class R>
+RHEO_LUBRICATION_INLINE Vec3T<R> pair_torque(R y_b, Vec3T<R> du_x_n, R c_i, R c_j, R t_n, Vec3T<R> wi,
+                                             Vec3T<R> wj, Vec3T<R> n) {
+  return {mul_add(t_n, n.x, mul_sub(y_b, du_x_n.x, mul_add(c_j, wj.x, c_i * wi.x))),
+          mul_add(t_n, n.y, mul_sub(y_b, du_x_n.y, mul_add(c_j, wj.y, c_i * wi.y))),
+          mul_add(t_n, n.z, mul_sub(y_b, du_x_n.z, mul_add(c_j, wj.z, c_i * wi.z)))};
+}
+
 // Loads of a pair with unit vector n from i to j. Exactly antisymmetric in force, and
 // unchanged when i and j are swapped (with n -> -n), by construction of the coefficients:
 //   F_i = X_A (du.n) n + Y_A (du - (du.n) n) + Y_B,i (w_i x n) + Y_B,j (w_j x n)
@@ -320,32 +375,30 @@ using PairLoads = PairLoadsT<double>;
 //   T_j = Y_B,j (du x n) - Y_C,12 w_i_perp - Y_C,22 w_j_perp,   w_perp = w - (w.n) n,
 // evaluated in the equivalent form F_i = Y_A du + (X_A - Y_A)(du.n) n + (Y_B,i w_i +
 // Y_B,j w_j) x n, T = Y_B (du x n) - (c_i w_i + c_j w_j) + (c_i w_i.n + c_j w_j.n) n
-// (fewer operations in the pair style's inner loop; equal up to round-off).
+// (fewer operations in the pair style's inner loop; equal up to round-off), products fused
+// into the sums that follow them.
 template <class R>
 RHEO_LUBRICATION_INLINE PairLoadsT<R> pair_loads(const PairResistanceT<R>& r, Vec3T<R> n,
                                                  const PairMotionT<R>& m) {
   const Vec3T<R> du = m.relative_velocity;
   const Vec3T<R> wi = m.omega_i;
   const Vec3T<R> wj = m.omega_j;
-  const R du_n = du.x * n.x + du.y * n.y + du.z * n.z;
-  const R wi_n = wi.x * n.x + wi.y * n.y + wi.z * n.z;
-  const R wj_n = wj.x * n.x + wj.y * n.y + wj.z * n.z;
+  const R du_n = dot_fused(du, n);
+  const R wi_n = dot_fused(wi, n);
+  const R wj_n = dot_fused(wj, n);
   const R normal = (r.x_a - r.y_a) * du_n;
-  const Vec3T<R> w{r.y_b_i * wi.x + r.y_b_j * wj.x, r.y_b_i * wi.y + r.y_b_j * wj.y,
-               r.y_b_i * wi.z + r.y_b_j * wj.z};
+  const Vec3T<R> w{mul_add(r.y_b_j, wj.x, r.y_b_i * wi.x), mul_add(r.y_b_j, wj.y, r.y_b_i * wi.y),
+                   mul_add(r.y_b_j, wj.z, r.y_b_i * wi.z)};
+  const Vec3T<R> w_n = cross_fused(w, n);
   PairLoadsT<R> loads;
-  loads.force_i = {r.y_a * du.x + normal * n.x + (w.y * n.z - w.z * n.y),
-                   r.y_a * du.y + normal * n.y + (w.z * n.x - w.x * n.z),
-                   r.y_a * du.z + normal * n.z + (w.x * n.y - w.y * n.x)};
-  const Vec3T<R> c{du.y * n.z - du.z * n.y, du.z * n.x - du.x * n.z, du.x * n.y - du.y * n.x};
-  const R ti_n = r.y_c_11 * wi_n + r.y_c_12 * wj_n;
-  const R tj_n = r.y_c_12 * wi_n + r.y_c_22 * wj_n;
-  loads.torque_i = {r.y_b_i * c.x - (r.y_c_11 * wi.x + r.y_c_12 * wj.x) + ti_n * n.x,
-                    r.y_b_i * c.y - (r.y_c_11 * wi.y + r.y_c_12 * wj.y) + ti_n * n.y,
-                    r.y_b_i * c.z - (r.y_c_11 * wi.z + r.y_c_12 * wj.z) + ti_n * n.z};
-  loads.torque_j = {r.y_b_j * c.x - (r.y_c_12 * wi.x + r.y_c_22 * wj.x) + tj_n * n.x,
-                    r.y_b_j * c.y - (r.y_c_12 * wi.y + r.y_c_22 * wj.y) + tj_n * n.y,
-                    r.y_b_j * c.z - (r.y_c_12 * wi.z + r.y_c_22 * wj.z) + tj_n * n.z};
+  loads.force_i = {mul_add(r.y_a, du.x, mul_add(normal, n.x, w_n.x)),
+                   mul_add(r.y_a, du.y, mul_add(normal, n.y, w_n.y)),
+                   mul_add(r.y_a, du.z, mul_add(normal, n.z, w_n.z))};
+  const Vec3T<R> c = cross_fused(du, n);
+  const R ti_n = mul_add(r.y_c_12, wj_n, r.y_c_11 * wi_n);
+  const R tj_n = mul_add(r.y_c_22, wj_n, r.y_c_12 * wi_n);
+  loads.torque_i = pair_torque(r.y_b_i, c, r.y_c_11, r.y_c_12, ti_n, wi, wj, n);
+  loads.torque_j = pair_torque(r.y_b_j, c, r.y_c_12, r.y_c_22, tj_n, wi, wj, n);
   return loads;
 }
 

@@ -165,10 +165,11 @@ void PairLubricateBmpoly::init_style()
   // more at N = 2000; three hundredths: ~100 steps, 1 k less).
   close_margin_ = 0.05 * inner_skin_;
 #if defined(RHEO_LUBRICATION_LANES)
-  // Four close pairs at a time where the CPU has AVX2 (same numbers either way; the
-  // environment variable RHEO_BMPOLY_NO_AVX2 forces the double loops, for tests).
+  // Four close pairs at a time where the CPU has AVX2 and FMA (same numbers either way;
+  // the environment variable RHEO_BMPOLY_NO_AVX2 forces the double loops, for tests).
   __builtin_cpu_init();
-  use_avx2_ = __builtin_cpu_supports("avx2") && !std::getenv("RHEO_BMPOLY_NO_AVX2");
+  use_avx2_ = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+      !std::getenv("RHEO_BMPOLY_NO_AVX2");
 #endif
 #if defined(RHEO_LUBRICATION_LANES8)
   // Eight where it has AVX-512 F, DQ and VL (RHEO_BMPOLY_NO_AVX512: four, for tests).
@@ -792,7 +793,8 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, i
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
-__attribute__((target("avx2"))) int PairLubricateBmpoly::close_pair_loads_avx2(int c0, int nclose)
+// (FMA: the fused multiply-adds of lubrication_resistance.h are single instructions.)
+__attribute__((target("avx2,fma"))) int PairLubricateBmpoly::close_pair_loads_avx2(int c0, int nclose)
 {
   return close_pairs_in_blocks<Double4>(c0, nclose);
 }

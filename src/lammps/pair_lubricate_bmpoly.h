@@ -124,7 +124,7 @@ class PairLubricateBmpoly : public Pair {
   int close_pair_loads_avx512(int nclose);
   int filter_avx2(int &nclose, const double *reach_sq);
   void own_radii_pair_loads(const Candidate &c);
-  bool use_avx2_ = false;    // the CPU has AVX2 (set at init)
+  bool use_avx2_ = false;    // the CPU has AVX2 and FMA (set at init)
   bool use_avx512_ = false;    // and AVX-512 F, DQ, VL
   // Adds the drag; returns the largest squared displacement of an owned atom since the
   // candidates were gathered when asked to measure it (one loop over the atoms).
