@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 #include "atom.h"
 #include "comm.h"
@@ -224,8 +225,11 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
   // Candidates may be reused unless LAMMPS rebuilt its lists or setup() ran (the same on
   // every rank), and then only after the displacement check (collective). With the drag
   // on, its loop over the owned atoms measures the displacements as well.
-  // (Displacements since the close list's build: see the header.)
-  const bool reuse = pair_terms_on_ && candidates_valid_ && neighbor->ago != 0;
+  // (Displacements since the close list's build: see the header.) A rebuild is told by
+  // the list's build step, not only by ago: with `pair_modify compute no` this style
+  // skips steps, and a rebuild may fall among them (owned and ghost atoms renumbered).
+  const bool reuse = pair_terms_on_ && candidates_valid_ && neighbor->ago != 0 &&
+      neighbor->lastcall == gathered_from_build_;
   double displacement_sq = 0;
   if (drag_on_)
     displacement_sq = reuse ? compute_drag<true>() : compute_drag<false>();
@@ -316,6 +320,7 @@ void PairLubricateBmpoly::gather_candidates()
     const double length = domain->triclinic ? 1.0 : domain->prd[d];
     image_reach_[d] = domain->periodicity[d] ? static_cast<int>(std::ceil(comm->cutghost[d] / length)) : 0;
   }
+  gathered_from_build_ = neighbor->lastcall;
   candidates_valid_ = true;
 }
 
@@ -429,6 +434,9 @@ inline Double4 two_rows(const double *lo, const double *hi) {
 template <class M> inline int lane_bits(M mask) {
   return __builtin_ia32_movmskpd256(reinterpret_cast<Double4>(mask));
 }
+// The low and high 128-bit halves (no instruction, vextractf128).
+inline Double2 low_half(Double4 v) { return __builtin_ia32_pd_pd256(v); }
+inline Double2 high_half(Double4 v) { return __builtin_ia32_vextractf128_pd256(v, 1); }
 #pragma GCC pop_options
 #else
 template <class M> RHEO_LUBRICATION_INLINE int lane_bits(M m) {
@@ -437,6 +445,8 @@ template <class M> RHEO_LUBRICATION_INLINE int lane_bits(M m) {
 RHEO_LUBRICATION_INLINE Double4 two_rows(const double *lo, const double *hi) {
   return Double4{lo[0], lo[1], hi[0], hi[1]};
 }
+RHEO_LUBRICATION_INLINE Double2 low_half(Double4 v) { return Double2{v[0], v[1]}; }
+RHEO_LUBRICATION_INLINE Double2 high_half(Double4 v) { return Double2{v[2], v[3]}; }
 #endif
 template <> struct Lanes<Double4> {
   static constexpr int count = 4;
@@ -616,6 +626,54 @@ template <> struct Lanes<Double8> {
 #endif
 }  // namespace
 
+#if defined(RHEO_LUBRICATION_LANES)
+// close_pair_apply's loop for four lanes without the trip through memory: the (x, y)
+// pairs of each pair's force and torques are 128-bit halves of interleaved registers,
+// the z components lanes of their own. The same additions in the same order.
+template <class C>
+RHEO_LUBRICATION_INLINE void apply_loads4(const C *c, double *f, double *torque,
+                                          const rheo::lubrication::PairLoadsT<Double4> &loads)
+{
+  // (a0 b0 a2 b2) and (a1 b1 a3 b3)
+#if defined(__clang__)
+#define RHEO_EVEN(a, b) __builtin_shufflevector(a, b, 0, 4, 2, 6)
+#define RHEO_ODD(a, b) __builtin_shufflevector(a, b, 1, 5, 3, 7)
+#else
+  typedef long long Index4 __attribute__((vector_size(32)));
+#define RHEO_EVEN(a, b) __builtin_shuffle(a, b, Index4{0, 4, 2, 6})
+#define RHEO_ODD(a, b) __builtin_shuffle(a, b, Index4{1, 5, 3, 7})
+#endif
+  const Double4 f_even = RHEO_EVEN(loads.force_i.x, loads.force_i.y);
+  const Double4 f_odd = RHEO_ODD(loads.force_i.x, loads.force_i.y);
+  const Double4 ti_even = RHEO_EVEN(loads.torque_i.x, loads.torque_i.y);
+  const Double4 ti_odd = RHEO_ODD(loads.torque_i.x, loads.torque_i.y);
+  const Double4 tj_even = RHEO_EVEN(loads.torque_j.x, loads.torque_j.y);
+  const Double4 tj_odd = RHEO_ODD(loads.torque_j.x, loads.torque_j.y);
+#undef RHEO_EVEN
+#undef RHEO_ODD
+  const Double2 fxy[4] = {low_half(f_even), low_half(f_odd), high_half(f_even), high_half(f_odd)};
+  const Double2 tixy[4] = {low_half(ti_even), low_half(ti_odd), high_half(ti_even), high_half(ti_odd)};
+  const Double2 tjxy[4] = {low_half(tj_even), low_half(tj_odd), high_half(tj_even), high_half(tj_odd)};
+#pragma GCC unroll 4
+  for (int lane = 0; lane < 4; lane++) {
+    const int i3 = c[lane].i3, jw3 = c[lane].jw3;
+    double *fi = f + i3, *ti = torque + i3;
+    const double fz = loads.force_i.z[lane];
+    store2(fi, load2(fi) + fxy[lane]);
+    fi[2] += fz;
+    store2(ti, load2(ti) + tixy[lane]);
+    ti[2] += loads.torque_i.z[lane];
+    if (jw3 >= 0) {
+      double *fj = f + jw3, *tj = torque + jw3;
+      store2(fj, load2(fj) - fxy[lane]);
+      fj[2] -= fz;
+      store2(tj, load2(tj) + tjxy[lane]);
+      tj[2] += loads.torque_j.z[lane];
+    }
+  }
+}
+#endif
+
 /* ----------------------------------------------------------------------
    loads of Lanes<R>::count close pairs with tabulated prefactors, close_[c0], ...
    (with one_type_pair, all of the type pair of the first)
@@ -709,6 +767,14 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   const Vec3T<R> omega_i = L::rows(omega, at_i), omega_j = L::rows(omega, at_j);
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
+#if defined(RHEO_LUBRICATION_LANES)
+  if constexpr (std::is_same_v<R, Double4>) {
+    if (!vflag_either) {
+      apply_loads4(c, f, torque, loads);
+      return;
+    }
+  }
+#endif
   // Applied pair after pair, as a loop over the pairs would, from the loads transposed
   // into one row per pair (fx fy tix tiy | tjx tjy fz tiz, and tjz), so that x and y of
   // each update are one 128-bit operation. No 128-bit read spans the two 256-bit halves

@@ -93,6 +93,7 @@ class PairLubricateBmpoly : public Pair {
   int image_reach_[3] = {};               // periodic images a ghost can be away, per axis
   double inner_skin_ = 0, close_margin_ = 0;
   bool candidates_valid_ = false;
+  bigint gathered_from_build_ = -1;    // neighbor->lastcall of the list they came from
   std::unordered_map<tagint, int> owned_index_;    // scratch of gather_candidates
 
   void gather_candidates();

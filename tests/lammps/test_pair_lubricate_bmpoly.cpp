@@ -21,6 +21,7 @@
 #include "lammps.h"
 #include "lammps/register_styles.h"
 #include "modify.h"
+#include "neighbor.h"
 
 namespace {
 using LAMMPS_NS::LAMMPS;
@@ -92,14 +93,17 @@ void set_random_motion(LAMMPS* lmp) {
   }
 }
 
-// Loads of the packing after `run 0` with the given newton setting and pair lines.
-Loads packing_loads(const std::string& newton, const std::vector<std::string>& pair_lines) {
+// Loads of the packing after `run 0` (or the given run commands) with the given newton
+// setting and pair lines.
+Loads packing_loads(const std::string& newton, const std::vector<std::string>& pair_lines,
+                    const std::vector<std::string>& run = {"run 0"}) {
   Lmp l;
   l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton " + newton,
           "read_data " + packing_file()});
   l.cmds(pair_lines);
   set_random_motion(l.lmp);
-  l.cmds({"timestep 0.0001", "fix 1 all nve/sphere", "run 0"});
+  l.cmds({"timestep 0.0001", "fix 1 all nve/sphere"});
+  l.cmds(run);
   return loads_of(l.lmp);
 }
 
@@ -196,6 +200,36 @@ TEST(PairLubricateBmpoly, CandidatePairsFollowTheBoxDeformation) {
   }
 }
 
+TEST(PairLubricateBmpoly, ResumedAfterPairModifyComputeNoAcrossAListRebuild) {
+  // `pair_modify compute no` skips the style for steps 4-7, and LAMMPS rebuilds its lists
+  // and sorts the atoms at step 5, among them. On resuming, the candidates gathered from
+  // the old list must not be reused: the loads at step 8 equal those of a run that never
+  // paused, to round-off (the pairs may be summed in another order). The motion is
+  // prescribed (fix move: a shear and an extension, 1e-3 in all, under the candidates'
+  // displacement check), so both runs have the same positions and velocities.
+  Loads loads[2];
+  for (int paused = 0; paused < 2; paused++) {
+    Lmp l;
+    l.cmds({"atom_style sphere", "atom_modify sort 1 0.0", "comm_modify mode single vel yes",
+            "newton off", "read_data " + packing_file()});
+    l.cmds(kLubricationOnly);
+    set_random_motion(l.lmp);
+    l.cmds({"variable vx atom 0.002*(y-7.3)", "variable vz atom 0.001*(z-7.3)", "timestep 0.01",
+            "neigh_modify every 5 delay 0 check no",
+            "fix 1 all move variable NULL NULL NULL v_vx NULL v_vz"});
+    if (paused)
+      l.cmds({"run 3", "pair_modify compute no", "run 4 pre no", "pair_modify compute yes",
+              "run 1 pre no"});
+    else
+      l.cmd("run 8");
+    EXPECT_EQ(l.lmp->neighbor->lastcall, 5);
+    loads[paused] = loads_of(l.lmp);
+  }
+  ASSERT_EQ(loads[1].size(), 200u);
+  ASSERT_GT(max_abs(loads[0]), 1e-4);
+  EXPECT_LT(max_difference(loads[1], loads[0]), 1e-12 * max_abs(loads[0]));
+}
+
 TEST(PairLubricateBmpoly, RadiiChangedDuringARunAreUsed) {
   // fix adapt (atom_style sphere 1: radii communicated every step) shrinks the small
   // spheres' diameter 2 -> 1.98 over 400 steps, atoms held in
@@ -220,16 +254,21 @@ TEST(PairLubricateBmpoly, RadiiChangedDuringARunAreUsed) {
 
 TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX2 loop (four close pairs at a time) does the double loop's operations in the
-  // same order: bit for bit the same loads, with the granular contacts on too.
-  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this CPU";
-  for (const auto& lines : {kLubricationOnly, kGranularFirst}) {
-    const Loads lanes = packing_loads("off", lines);
-    setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
-    const Loads scalar = packing_loads("off", lines);
-    unsetenv("RHEO_BMPOLY_NO_AVX2");
-    ASSERT_GT(max_abs(lanes), 1e-4);
-    EXPECT_EQ(max_difference(lanes, scalar), 0.0);
-  }
+  // same order: bit for bit the same loads, with the granular contacts on too. Steps
+  // with and without the virial (the loads are applied from registers without it): run 0,
+  // whose thermo output asks for the pressure, and 20 steps with none asked for.
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
+    GTEST_SKIP() << "no AVX2 and FMA on this CPU";
+  const std::vector<std::string> no_virial = {"thermo_style custom step", "thermo 0", "run 20"};
+  for (const auto& lines : {kLubricationOnly, kGranularFirst})
+    for (const auto& run : {std::vector<std::string>{"run 0"}, no_virial}) {
+      const Loads lanes = packing_loads("off", lines, run);
+      setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
+      const Loads scalar = packing_loads("off", lines, run);
+      unsetenv("RHEO_BMPOLY_NO_AVX2");
+      ASSERT_GT(max_abs(lanes), 1e-4);
+      EXPECT_EQ(max_difference(lanes, scalar), 0.0) << run.back();
+    }
 }
 
 TEST(PairLubricateBmpoly, EightPairLanesGiveTheDoubleLoopsNumbers) {
