@@ -69,7 +69,7 @@ typedef long long Mask8 __attribute__((vector_size(64)));    // comparisons, sig
 // a * b + c and a * b - c rounded once (fused multiply-add), written out wherever the
 // formulas have that shape. The compiler's own contraction stays off
 // (-ffp-contract=off), so every path (double, four and eight lanes) rounds at the same
-// places: the same numbers bit for bit. Fused, the close-pair loop retires ~18 % fewer
+// places: the same numbers bit for bit. Fused, the close-pair loop retires ~8 % fewer
 // instructions. The double version is a libm call where the CPU target lacks FMA (the
 // double loops, on a CPU without AVX2 and FMA) and one instruction in the vector loops.
 RHEO_LUBRICATION_INLINE double mul_add(double a, double b, double c) { return __builtin_fma(a, b, c); }

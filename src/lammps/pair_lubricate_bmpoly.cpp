@@ -626,6 +626,27 @@ template <> struct Lanes<Double8> {
 #endif
 }  // namespace
 
+// One pair's loads added pair after pair, as a loop over the pairs would: force (fxy, fz)
+// and torque (tixy, tiz) on atom i3, and when jw3 >= 0 minus that force and the torque
+// (tjxy, tjz) on jw3 (x and y of each update one 128-bit operation).
+RHEO_LUBRICATION_INLINE void add_pair_loads(double *f, double *torque, int i3, int jw3, Double2 fxy,
+                                            double fz, Double2 tixy, double tiz, Double2 tjxy,
+                                            double tjz)
+{
+  double *fi = f + i3, *ti = torque + i3;
+  store2(fi, load2(fi) + fxy);
+  fi[2] += fz;
+  store2(ti, load2(ti) + tixy);
+  ti[2] += tiz;
+  if (jw3 >= 0) {
+    double *fj = f + jw3, *tj = torque + jw3;
+    store2(fj, load2(fj) - fxy);
+    fj[2] -= fz;
+    store2(tj, load2(tj) + tjxy);
+    tj[2] += tjz;
+  }
+}
+
 #if defined(RHEO_LUBRICATION_LANES)
 // close_pair_apply's loop for four lanes without the trip through memory: the (x, y)
 // pairs of each pair's force and torques are 128-bit halves of interleaved registers,
@@ -655,22 +676,9 @@ RHEO_LUBRICATION_INLINE void apply_loads4(const C *c, double *f, double *torque,
   const Double2 tixy[4] = {low_half(ti_even), low_half(ti_odd), high_half(ti_even), high_half(ti_odd)};
   const Double2 tjxy[4] = {low_half(tj_even), low_half(tj_odd), high_half(tj_even), high_half(tj_odd)};
 #pragma GCC unroll 4
-  for (int lane = 0; lane < 4; lane++) {
-    const int i3 = c[lane].i3, jw3 = c[lane].jw3;
-    double *fi = f + i3, *ti = torque + i3;
-    const double fz = loads.force_i.z[lane];
-    store2(fi, load2(fi) + fxy[lane]);
-    fi[2] += fz;
-    store2(ti, load2(ti) + tixy[lane]);
-    ti[2] += loads.torque_i.z[lane];
-    if (jw3 >= 0) {
-      double *fj = f + jw3, *tj = torque + jw3;
-      store2(fj, load2(fj) - fxy[lane]);
-      fj[2] -= fz;
-      store2(tj, load2(tj) + tjxy[lane]);
-      tj[2] += loads.torque_j.z[lane];
-    }
-  }
+  for (int lane = 0; lane < 4; lane++)
+    add_pair_loads(f, torque, c[lane].i3, c[lane].jw3, fxy[lane], loads.force_i.z[lane], tixy[lane],
+                   loads.torque_i.z[lane], tjxy[lane], loads.torque_j.z[lane]);
 }
 #endif
 
@@ -787,20 +795,9 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   L::store(out_tjz, loads.torque_j.z);
 #pragma GCC unroll 8
   for (int lane = 0; lane < L::count; lane++) {
-    const int i3 = c[lane].i3, jw3 = c[lane].jw3;
     const double *o = out[lane];
-    double *fi = f + i3, *ti = torque + i3;
-    store2(fi, load2(fi) + load2(o));
-    fi[2] += o[6];
-    store2(ti, load2(ti) + load2(o + 2));
-    ti[2] += o[7];
-    if (jw3 >= 0) {
-      double *fj = f + jw3, *tj = torque + jw3;
-      store2(fj, load2(fj) - load2(o));
-      fj[2] -= o[6];
-      store2(tj, load2(tj) + load2(o + 4));
-      tj[2] += out_tjz[lane];
-    }
+    add_pair_loads(f, torque, c[lane].i3, c[lane].jw3, load2(o), o[6], load2(o + 2), o[7],
+                   load2(o + 4), out_tjz[lane]);
   }
   if (vflag_either)    // (virial steps only: out of the loop above)
     for (int lane = 0; lane < L::count; lane++) {
@@ -817,7 +814,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
 }
 
 // The loads of close_[c0, c0 + L::count m), L::count pairs at a time; returns the end.
-// Vector lanes without FMA contraction: the same IEEE operations as the double loop, so
+// Vector lanes without compiler contraction: the same IEEE operations as the double loop, so
 // the same numbers (a lane out of reach adds zero loads where the double loop skips the
 // pair). close_ is in runs of one type pair: a group whose first and last pairs share it
 // shares the prefactors.
