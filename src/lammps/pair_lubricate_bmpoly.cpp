@@ -647,8 +647,31 @@ RHEO_LUBRICATION_INLINE void add_pair_loads(double *f, double *torque, int i3, i
   }
 }
 
+// The loads of Lanes<R>::count pairs applied pair after pair, from the loads transposed
+// into one row per pair (fx fy tix tiy | tjx tjy fz tiz, and tjz), so that x and y of each
+// update are one 128-bit operation. No 128-bit read spans the two 256-bit halves written
+// by store_rows: such a read cannot be forwarded from the stores and waits for them to
+// reach the cache (it was the loop's hottest instruction).
+template <class R, class C>
+RHEO_LUBRICATION_INLINE void apply_loads_from_rows(const C *c, double *f, double *torque,
+                                                   const rheo::lubrication::PairLoadsT<R> &loads)
+{
+  using L = Lanes<R>;
+  alignas(64) double out[L::count][8];
+  alignas(64) double out_tjz[L::count];
+  L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.torque_i.x, loads.torque_i.y);
+  L::store_rows(out, 4, loads.torque_j.x, loads.torque_j.y, loads.force_i.z, loads.torque_i.z);
+  L::store(out_tjz, loads.torque_j.z);
+#pragma GCC unroll 8
+  for (int lane = 0; lane < L::count; lane++) {
+    const double *o = out[lane];
+    add_pair_loads(f, torque, c[lane].i3, c[lane].jw3, load2(o), o[6], load2(o + 2), o[7],
+                   load2(o + 4), out_tjz[lane]);
+  }
+}
+
 #if defined(RHEO_LUBRICATION_LANES)
-// close_pair_apply's loop for four lanes without the trip through memory: the (x, y)
+// apply_loads_from_rows for four lanes without the trip through memory: the (x, y)
 // pairs of each pair's force and torques are 128-bit halves of interleaved registers,
 // the z components lanes of their own. The same additions in the same order.
 template <class C>
@@ -776,37 +799,20 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   const auto loads = rheo::lubrication::pair_loads(resistance, n, {du, omega_i, omega_j});
 
 #if defined(RHEO_LUBRICATION_LANES)
-  if constexpr (std::is_same_v<R, Double4>) {
-    if (!vflag_either) {
-      apply_loads4(c, f, torque, loads);
-      return;
-    }
-  }
+  if constexpr (std::is_same_v<R, Double4>)
+    apply_loads4(c, f, torque, loads);
+  else
 #endif
-  // Applied pair after pair, as a loop over the pairs would, from the loads transposed
-  // into one row per pair (fx fy tix tiy | tjx tjy fz tiz, and tjz), so that x and y of
-  // each update are one 128-bit operation. No 128-bit read spans the two 256-bit halves
-  // written by store_rows: such a read cannot be forwarded from the stores and waits for
-  // them to reach the cache (it was the loop's hottest instruction).
-  alignas(64) double out[L::count][8];
-  alignas(64) double out_tjz[L::count];
-  L::store_rows(out, 0, loads.force_i.x, loads.force_i.y, loads.torque_i.x, loads.torque_i.y);
-  L::store_rows(out, 4, loads.torque_j.x, loads.torque_j.y, loads.force_i.z, loads.torque_i.z);
-  L::store(out_tjz, loads.torque_j.z);
-#pragma GCC unroll 8
-  for (int lane = 0; lane < L::count; lane++) {
-    const double *o = out[lane];
-    add_pair_loads(f, torque, c[lane].i3, c[lane].jw3, load2(o), o[6], load2(o + 2), o[7],
-                   load2(o + 4), out_tjz[lane]);
-  }
-  if (vflag_either)    // (virial steps only: out of the loop above)
+    apply_loads_from_rows<R>(c, f, torque, loads);
+  if (vflag_either)    // (virial steps only: out of the loops that apply the loads)
     for (int lane = 0; lane < L::count; lane++) {
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const int i3 = c[lane].i3, jw3 = c[lane].jw3;
       const double *xi = rows<const double>(atom->x) + i3, *xj = rows<const double>(atom->x) + c[lane].j3;
       const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-      const double fx = out[lane][0], fy = out[lane][1], fz = out[lane][6];
+      const double fx = L::get(loads.force_i.x, lane), fy = L::get(loads.force_i.y, lane),
+                   fz = L::get(loads.force_i.z, lane);
       v_tally_tensor(i3 / 3, (jw3 >= 0 ? jw3 : c[lane].j3) / 3, atom->nlocal, force->newton_pair, -dx * fx,
                      -dy * fy, -dz * fz, -0.5 * (dx * fy + dy * fx), -0.5 * (dx * fz + dz * fx),
                      -0.5 * (dy * fz + dz * fy));

@@ -255,8 +255,8 @@ TEST(PairLubricateBmpoly, RadiiChangedDuringARunAreUsed) {
 TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX2 loop (four close pairs at a time) does the double loop's operations in the
   // same order: bit for bit the same loads, with the granular contacts on too. Steps
-  // with and without the virial (the loads are applied from registers without it): run 0,
-  // whose thermo output asks for the pressure, and 20 steps with none asked for.
+  // with and without the virial: run 0, whose thermo output asks for the pressure, and
+  // 20 steps with none asked for.
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
     GTEST_SKIP() << "no AVX2 and FMA on this CPU";
   const std::vector<std::string> no_virial = {"thermo_style custom step", "thermo 0", "run 20"};
