@@ -782,7 +782,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   if (eflag_global)
     for (int lane = 0; lane < L::count; lane++) {
       const double g = L::get(gap, lane);
-      if (g < 0) {
+      if (g < 0 && c[lane].k != padding) {
         // A pair split across ranks under newton off is seen by both: half each.
         const double weight = c[lane].jw3 >= 0 ? 1.0 : 0.5;
         pvector[0] -= weight * g;
@@ -806,6 +806,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
     apply_loads_from_rows<R>(c, f, torque, loads);
   if (vflag_either)    // (virial steps only: out of the loops that apply the loads)
     for (int lane = 0; lane < L::count; lane++) {
+      if (c[lane].k == padding) continue;
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const int i3 = c[lane].i3, jw3 = c[lane].jw3;
@@ -1000,7 +1001,7 @@ void PairLubricateBmpoly::build_close_list()
   // Tabulated candidates within reach + close_margin_ go to close_ (the others, own radii,
   // at the end of candidates_, check their reach themselves each step).
   const int ntabulated = tabulated_candidates_;
-  if (close_.size() < static_cast<size_t>(ntabulated)) close_.resize(ntabulated);
+  if (close_.size() < static_cast<size_t>(ntabulated + 7)) close_.resize(ntabulated + 7);
   const Candidate *candidates = candidates_.data();
   Candidate *close = close_.data();
   int m = 0, nclose = 0;
@@ -1013,6 +1014,16 @@ void PairLubricateBmpoly::build_close_list()
     const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
     if (dx * dx + dy * dy + dz * dz >= reach_sq[c.k]) continue;
     close[nclose++] = c;
+  }
+  // Padded to whole groups of the widest vector loop in use, so that it also does the
+  // last pairs (a pair in the double loop costs ~3.7 lanes' instructions, and std::fma
+  // is a libm call there): copies of the last pair with type pair 0, whose reach is 0
+  // (there is no type 0) and prefactors zero, so out of reach, adding zero loads, and
+  // nothing to j.
+  const int lanes = use_avx512_ ? 8 : use_avx2_ ? 4 : 1;
+  if (nclose > 0) {
+    const Candidate last = close[nclose - 1];
+    while (nclose % lanes != 0) close[nclose++] = {last.i3, last.j3, -1, padding};
   }
   nclose_ = nclose;
   const double *x_flat = rows<const double>(atom->x);

@@ -69,6 +69,8 @@ class PairLubricateBmpoly : public Pair {
     int k;     // type pair index, itype * (ntypes + 1) + jtype, + (ntypes + 1)^2 when
                // the radii were not their types' at the gathering (own prefactors)
   };
+  // k of the close list's padding (see build_close_list): no type 0, so reach 0.
+  static constexpr int padding = 0;
   // Sorted by k at the gathering (own-prefactor pairs last, from tabulated_candidates_
   // on), so that the close pairs come in runs of one type pair: four pairs of a run share
   // their prefactors, broadcast instead of gathered lane by lane.

@@ -271,6 +271,56 @@ TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
     }
 }
 
+// Contact statistics (pvector, read by compute pair) and pair virial of separate
+// pairs of radii 1.4 and 1 with the given surface gaps, each pair 6 apart from the next.
+struct PairTally {
+  double overlap_sum, touching, virial_xx, virial_xy;
+};
+PairTally separate_pairs_tally(const std::vector<double>& gaps) {
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+          "boundary p p p", "region reg block 0 40 0 40 0 40 units box", "create_box 2 reg"});
+  for (size_t m = 0; m < gaps.size(); m++) {
+    const std::string y = std::to_string(4.0 + 6.0 * m), z = std::to_string(5.0 + m);
+    l.cmd("create_atoms 1 single 5 " + y + " " + z + " units box");
+    l.cmd("create_atoms 2 single " + std::to_string(5.0 + 2.4 + gaps[m]) + " " + y + " " + z +
+          " units box");
+  }
+  l.cmds({"set type 1 diameter 2.8", "set type 2 diameter 2", "set group all density 1",
+          "pair_style lubricate/bmpoly 0.1 1 0 0.001 0.05 1 0", "pair_coeff * *"});
+  // Approaching pairs: squeeze forces along x, a virial to compare.
+  for (int i = 0; i < l.lmp->atom->nlocal; i++) l.lmp->atom->v[i][0] = l.lmp->atom->type[i] == 1 ? 0.01 : -0.01;
+  l.cmds({"compute p all pair lubricate/bmpoly", "compute str all pressure NULL pair",
+          "thermo_style custom step c_p[1] c_p[2] c_str[1] c_str[4]", "thermo_modify norm no",
+          "run 0"});
+  auto* p = l.lmp->modify->compute[l.lmp->modify->find_compute("p")];
+  auto* str = l.lmp->modify->compute[l.lmp->modify->find_compute("str")];
+  p->compute_vector();
+  str->compute_vector();
+  return {p->vector[0], p->vector[1], str->vector[0], str->vector[3]};
+}
+
+TEST(PairLubricateBmpoly, ContactStatisticsCountEachTouchingPairOnce) {
+  // Five of six pairs within h_cut overlap. Six: the vector loops pad the close list to
+  // whole groups (copies of its last pair, out of reach), which must count nothing and
+  // add no virial: the double loop's numbers. The overlaps are differences of box
+  // coordinates: round-off, 1e-12.
+  const std::vector<double> gaps = {-0.01, 0.02, -0.02, -0.005, -0.015, -0.001};
+  const PairTally t = separate_pairs_tally(gaps);
+  EXPECT_NEAR(t.overlap_sum, 0.051, 1e-12);
+  EXPECT_EQ(t.touching, 5.0);
+  ASSERT_GT(std::abs(t.virial_xx), 0.0);
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
+    const PairTally scalar = separate_pairs_tally(gaps);
+    unsetenv("RHEO_BMPOLY_NO_AVX2");
+    EXPECT_EQ(scalar.overlap_sum, t.overlap_sum);
+    EXPECT_EQ(scalar.touching, t.touching);
+    EXPECT_EQ(scalar.virial_xx, t.virial_xx);
+    EXPECT_EQ(scalar.virial_xy, t.virial_xy);
+  }
+}
+
 TEST(PairLubricateBmpoly, EightPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX-512 loop (eight close pairs at a time, then four, then one) does the double
   // loop's operations in the same order, without FMA contraction: bit for bit the same
