@@ -710,13 +710,26 @@ RHEO_LUBRICATION_INLINE void apply_loads4(const C *c, double *f, double *torque,
    (with one_type_pair, all of the type pair of the first)
 ------------------------------------------------------------------------- */
 
-template <class R, bool one_type_pair>
-RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
+PairLubricateBmpoly::CloseArrays PairLubricateBmpoly::close_arrays() const
+{
+  return {close_.data(),
+          type_prefactors_.data(),
+          type_reach_sq_.data(),
+          rows<const double>(atom->x),
+          rows<const double>(atom->v),
+          rows<const double>(atom->omega),
+          rows<double>(atom->f),
+          rows<double>(atom->torque),
+          lub_};
+}
+
+template <class R, bool one_type_pair, bool tally>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const CloseArrays &a, int c0)
 {
   CloseStage<R> s;
-  if (!close_pair_geometry<R, one_type_pair>(c0, s)) return;
-  close_pair_resistances<R, one_type_pair>(c0, s);
-  close_pair_apply<R>(c0, s);
+  if (!close_pair_geometry<R, one_type_pair>(a, c0, s)) return;
+  close_pair_resistances<R, one_type_pair>(a, c0, s);
+  close_pair_apply<R, tally>(a, c0, s);
 }
 
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
@@ -724,14 +737,15 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(int c0)
   (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
 
 template <class R, bool one_type_pair>
-RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(int c0, CloseStage<R> &s)
+RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(const CloseArrays &a, int c0,
+                                                                      CloseStage<R> &s) const
 {
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
-  const Candidate *c = close_.data() + c0;
-  const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
-  const double *reach_sq = type_reach_sq_.data();
-  const double *x = rows<const double>(atom->x);
+  const Candidate *c = a.close + c0;
+  const rheo::lubrication::PairPrefactors *table = a.prefactors;
+  const double *reach_sq = a.reach_sq;
+  const double *x = a.x;
   const auto at_i = [c](int lane) { return c[lane].i3; };
   const auto at_j = [c](int lane) { return c[lane].j3; };
   const Vec3T<R> d = L::rows(x, at_j) - L::rows(x, at_i);    // i to j
@@ -740,7 +754,7 @@ RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(int c0, Cl
   const R gap = r - 2.0 * RHEO_PREFACTOR(half_radius_sum);
   // Within reach: by rsq (as the candidates are chosen) and by the gap.
   const R reach = one_type_pair ? L::broadcast(reach_sq[c[0].k]) : RHEO_LANES(reach_sq[q.k]);
-  const auto within = L::within(rsq, reach, gap, lub_.h_cut);
+  const auto within = L::within(rsq, reach, gap, a.settings.h_cut);
   if (!L::any(within)) return false;
   s.gap = gap;
   s.within = L::as_bits(within);
@@ -750,17 +764,18 @@ RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(int c0, Cl
 }
 
 template <class R, bool one_type_pair>
-RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(int c0, CloseStage<R> &s)
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(const CloseArrays &a, int c0,
+                                                                         CloseStage<R> &s) const
 {
   using L = Lanes<R>;
-  const Candidate *c = close_.data() + c0;
-  const rheo::lubrication::PairPrefactors *table = type_prefactors_.data();
+  const Candidate *c = a.close + c0;
+  const rheo::lubrication::PairPrefactors *table = a.prefactors;
   const rheo::lubrication::PairPrefactorsT<R> p{
       RHEO_PREFACTOR(half_radius_sum), RHEO_PREFACTOR(xa_inverse_gap), RHEO_PREFACTOR(xa_log),
       RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
       RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log),
       RHEO_PREFACTOR(log_half_radius_sum)};
-  s.resistance = rheo::lubrication::close_pair_resistance(p, s.gap, lub_);
+  s.resistance = rheo::lubrication::close_pair_resistance(p, s.gap, a.settings);
   auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
   for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
     *v = L::zero_unless(s.within, *v);
@@ -768,18 +783,19 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(int c0,
 #undef RHEO_PREFACTOR
 #undef RHEO_LANES
 
-template <class R>
-RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const CloseStage<R> &s)
+template <class R, bool tally>
+RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(const CloseArrays &a, int c0,
+                                                                   const CloseStage<R> &s)
 {
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
-  const Candidate *c = close_.data() + c0;
-  const double *v = rows<const double>(atom->v);
-  const double *omega = rows<const double>(atom->omega);
-  double *f = rows<double>(atom->f);
-  double *torque = rows<double>(atom->torque);
+  const Candidate *c = a.close + c0;
+  const double *v = a.v;
+  const double *omega = a.omega;
+  double *f = a.f;
+  double *torque = a.torque;
   const R gap = s.gap;
-  if (eflag_global)
+  if (tally && eflag_global)
     for (int lane = 0; lane < L::count; lane++) {
       const double g = L::get(gap, lane);
       if (g < 0 && c[lane].k != padding) {
@@ -804,13 +820,13 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
   else
 #endif
     apply_loads_from_rows<R>(c, f, torque, loads);
-  if (vflag_either)    // (virial steps only: out of the loops that apply the loads)
+  if (tally && vflag_either)    // (virial steps only: out of the loops that apply the loads)
     for (int lane = 0; lane < L::count; lane++) {
       if (c[lane].k == padding) continue;
       // Symmetric pair virial (x_i - x_j) (x) F_i; LAMMPS reports P = -sigma from it.
       // Tallied on jw when it receives j's loads (whole pair here), else half on i.
       const int i3 = c[lane].i3, jw3 = c[lane].jw3;
-      const double *xi = rows<const double>(atom->x) + i3, *xj = rows<const double>(atom->x) + c[lane].j3;
+      const double *xi = a.x + i3, *xj = a.x + c[lane].j3;
       const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
       const double fx = L::get(loads.force_i.x, lane), fy = L::get(loads.force_i.y, lane),
                    fz = L::get(loads.force_i.z, lane);
@@ -825,11 +841,12 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_apply(int c0, const
 // the same numbers (a lane out of reach adds zero loads where the double loop skips the
 // pair). close_ is in runs of one type pair: a group whose first and last pairs share it
 // shares the prefactors.
-template <class R>
+template <class R, bool tally>
 RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, int nclose)
 {
   constexpr int lanes = Lanes<R>::count;
-  const Candidate *close = close_.data();
+  const CloseArrays a = close_arrays();
+  const Candidate *close = a.close;
   // Blocks of 64 pairs: the stages of a block first, in two passes (geometry: square
   // root and 1/r; resistances: 1/h and the log), then their loads in order. Each pass is
   // a short loop of independent chains, so the CPU overlaps several groups' chains (one
@@ -843,20 +860,20 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, i
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
       staged[b] = close[c].k == close[c + lanes - 1].k
-          ? close_pair_geometry<R, true>(c, stage[b])
-          : close_pair_geometry<R, false>(c, stage[b]);
+          ? close_pair_geometry<R, true>(a, c, stage[b])
+          : close_pair_geometry<R, false>(a, c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
       if (!staged[b]) continue;
       if (close[c].k == close[c + lanes - 1].k)
-        close_pair_resistances<R, true>(c, stage[b]);
+        close_pair_resistances<R, true>(a, c, stage[b]);
       else
-        close_pair_resistances<R, false>(c, stage[b]);
+        close_pair_resistances<R, false>(a, c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
-      if (staged[b]) close_pair_apply<R>(c, stage[b]);
+      if (staged[b]) close_pair_apply<R, tally>(a, c, stage[b]);
     }
   }
   return c0 + lanes * ngroups;
@@ -866,14 +883,16 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, i
 // (FMA: the fused multiply-adds of lubrication_resistance.h are single instructions.)
 __attribute__((target("avx2,fma"))) int PairLubricateBmpoly::close_pair_loads_avx2(int c0, int nclose)
 {
-  return close_pairs_in_blocks<Double4>(c0, nclose);
+  return eflag_global || vflag_either ? close_pairs_in_blocks<Double4, true>(c0, nclose)
+                                      : close_pairs_in_blocks<Double4, false>(c0, nclose);
 }
 #endif
 #if defined(RHEO_LUBRICATION_LANES8)
 __attribute__((target("avx512f,avx512dq,avx512vl"))) int
 PairLubricateBmpoly::close_pair_loads_avx512(int nclose)
 {
-  return close_pairs_in_blocks<Double8>(0, nclose);
+  return eflag_global || vflag_either ? close_pairs_in_blocks<Double8, true>(0, nclose)
+                                      : close_pairs_in_blocks<Double8, false>(0, nclose);
 }
 #endif
 
@@ -1047,7 +1066,8 @@ void PairLubricateBmpoly::compute_pair_terms(bool rebuild_close)
 #if defined(RHEO_LUBRICATION_LANES)
   if (use_avx2_) c = close_pair_loads_avx2(c, nclose_);
 #endif
-  for (; c < nclose_; c++) close_pair_loads<double, false>(c);
+  const CloseArrays a = close_arrays();
+  for (; c < nclose_; c++) close_pair_loads<double, false, true>(a, c);
 }
 
 /* ----------------------------------------------------------------------

@@ -108,7 +108,19 @@ class PairLubricateBmpoly : public Pair {
   void allocate();
   void build_close_list();
   void compute_pair_terms(bool rebuild_close);
-  template <class R, bool one_type_pair> void close_pair_loads(int c);
+  // What the close-pair loops read and write, taken once per call rather than from the
+  // members in every group: with no energy or virial to tally (tally = false) the loops
+  // call nothing, and these stay in registers.
+  struct CloseArrays {
+    const Candidate *close;
+    const rheo::lubrication::PairPrefactors *prefactors;
+    const double *reach_sq;
+    const double *x, *v, *omega;
+    double *f, *torque;
+    rheo::lubrication::Settings settings;
+  };
+  CloseArrays close_arrays() const;
+  template <class R, bool one_type_pair, bool tally> void close_pair_loads(const CloseArrays &a, int c);
   // close_pair_loads in three parts: the geometry (square root, 1/r), false if no lane is
   // within reach; the resistances (1/h, log), zero for lanes out of reach; then the loads.
   // The vector loops run each of the first two over a block of pairs before the next, so
@@ -119,10 +131,13 @@ class PairLubricateBmpoly : public Pair {
     R gap;
     R within;    // vector lanes: all bits set where within reach
   };
-  template <class R, bool one_type_pair> bool close_pair_geometry(int c, CloseStage<R> &s);
-  template <class R, bool one_type_pair> void close_pair_resistances(int c, CloseStage<R> &s);
-  template <class R> void close_pair_apply(int c, const CloseStage<R> &s);
-  template <class R> int close_pairs_in_blocks(int c0, int nclose);
+  template <class R, bool one_type_pair>
+  bool close_pair_geometry(const CloseArrays &a, int c, CloseStage<R> &s) const;
+  template <class R, bool one_type_pair>
+  void close_pair_resistances(const CloseArrays &a, int c, CloseStage<R> &s) const;
+  // tally: energy (contact statistics) or virial asked for on this step.
+  template <class R, bool tally> void close_pair_apply(const CloseArrays &a, int c, const CloseStage<R> &s);
+  template <class R, bool tally> int close_pairs_in_blocks(int c0, int nclose);
   int close_pair_loads_avx2(int c0, int nclose);
   int close_pair_loads_avx512(int nclose);
   int filter_avx2(int &nclose, const double *reach_sq);
