@@ -304,16 +304,18 @@ RHEO_LUBRICATION_INLINE Double8 larger(Double8 a, double b) {
 }
 #endif
 
-// Resistance of a pair closer than h_cut (not checked: see resistance_at_gap).
-template <class R>
+// Resistance of a pair closer than h_cut (not checked: see resistance_at_gap). keep(v)
+// gives v, or for vector lanes v with some lanes set to zero (pairs out of reach): it is
+// applied to 1/h and ln(1/xi), so every resistance of such a lane is zero.
+template <class R, class Keep>
 RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefactorsT<R>& p, R gap,
-                                                                 const Settings& s) {
+                                                                 const Settings& s, Keep keep) {
   PairResistanceT<R> r;
   const R h = larger(gap, s.h_min);
-  const R inverse_h = 1.0 / h;
+  const R inverse_h = keep(1.0 / h);
   r.x_a = p.xa_inverse_gap * inverse_h;
   if (!s.log_terms) return r;
-  const R log_xi = p.log_half_radius_sum - log_positive(h);  // ln(1/xi)
+  const R log_xi = keep(p.log_half_radius_sum - log_positive(h));  // ln(1/xi)
   r.x_a = mul_add(p.xa_log, log_xi, r.x_a);
   r.y_a = p.ya_log * log_xi;
   r.y_b_i = p.yb_i_log * log_xi;
@@ -322,6 +324,11 @@ RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefa
   r.y_c_12 = p.yc12_log * log_xi;
   r.y_c_22 = p.yc22_log * log_xi;
   return r;
+}
+template <class R>
+RHEO_LUBRICATION_INLINE PairResistanceT<R> close_pair_resistance(const PairPrefactorsT<R>& p, R gap,
+                                                                 const Settings& s) {
+  return close_pair_resistance(p, gap, s, [](R v) { return v; });
 }
 
 RHEO_LUBRICATION_INLINE PairResistance resistance_at_gap(const PairPrefactors& p, double gap,

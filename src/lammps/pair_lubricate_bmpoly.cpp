@@ -775,10 +775,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(const C
       RHEO_PREFACTOR(ya_log),          RHEO_PREFACTOR(yb_i_log),       RHEO_PREFACTOR(yb_j_log),
       RHEO_PREFACTOR(yc11_log),        RHEO_PREFACTOR(yc12_log),       RHEO_PREFACTOR(yc22_log),
       RHEO_PREFACTOR(log_half_radius_sum)};
-  s.resistance = rheo::lubrication::close_pair_resistance(p, s.gap, a.settings);
-  auto &res = s.resistance;    // zero out of reach: the pair then adds zero loads
-  for (R *v : {&res.x_a, &res.y_a, &res.y_b_i, &res.y_b_j, &res.y_c_11, &res.y_c_12, &res.y_c_22})
-    *v = L::zero_unless(s.within, *v);
+  // Zero out of reach: the pair then adds zero loads.
+  const R within = s.within;
+  s.resistance = rheo::lubrication::close_pair_resistance(
+      p, s.gap, a.settings, [within](R v) { return L::zero_unless(within, v); });
 }
 #undef RHEO_PREFACTOR
 #undef RHEO_LANES
