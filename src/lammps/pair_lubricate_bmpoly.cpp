@@ -194,6 +194,16 @@ void PairLubricateBmpoly::init_style()
         type_prefactors_[k] =
             rheo::lubrication::pair_prefactors(type_radius_[ti], type_radius_[tj], lub_);
     }
+  static_assert(sizeof(rheo::lubrication::PairPrefactors) == (splat_fields - 1) * sizeof(double),
+                "PairPrefactors must be ten doubles");
+  type_splat_.assign(type_prefactors_.size() * splat_fields * splat_width, 0.0);
+  for (size_t k = 0; k < type_prefactors_.size(); k++) {
+    double fields[splat_fields];
+    std::memcpy(fields, &type_prefactors_[k], sizeof type_prefactors_[k]);
+    fields[splat_fields - 1] = type_reach_sq_[k];
+    for (int m = 0; m < splat_fields; m++)
+      std::fill_n(&type_splat_[(k * splat_fields + m) * splat_width], splat_width, fields[m]);
+  }
 
   neighbor->request(this, instance_me);    // half list, like pair lubricate/poly's pairs
 }
@@ -574,6 +584,11 @@ template <> struct Lanes<Double8> {
     return Double8{g(0), g(1), g(2), g(3), g(4), g(5), g(6), g(7)};
   }
   RHEO_LUBRICATION_INLINE static Double8 broadcast(double v) { return rheo::lubrication::broadcast8(v); }
+  RHEO_LUBRICATION_INLINE static Double8 load(const double *p) {
+    Double8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
   RHEO_LUBRICATION_INLINE static void store(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
   // The rows (x, y, z) at offsets index(0..7) of base as x, y and z lanes: (x, y) and
   // (y, z) of four atoms per register, unpacked into x, y and z.
@@ -715,6 +730,7 @@ PairLubricateBmpoly::CloseArrays PairLubricateBmpoly::close_arrays() const
   return {close_.data(),
           type_prefactors_.data(),
           type_reach_sq_.data(),
+          type_splat_.data(),
           rows<const double>(atom->x),
           rows<const double>(atom->v),
           rows<const double>(atom->omega),
@@ -733,8 +749,11 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_loads(const CloseAr
 }
 
 #define RHEO_LANES(expr) L::gather([&](int lane) { const Candidate &q = c[lane]; return (expr); })
-#define RHEO_PREFACTOR(name) \
-  (one_type_pair ? L::broadcast(table[c[0].k].name) : RHEO_LANES(table[q.k].name))
+#define RHEO_SPLAT(field) L::load(a.splat + (c[0].k * splat_fields + (field)) * splat_width)
+#define RHEO_PREFACTOR(name)                                                                 \
+  (one_type_pair                                                                             \
+       ? RHEO_SPLAT(offsetof(rheo::lubrication::PairPrefactors, name) / sizeof(double)) \
+       : RHEO_LANES(table[q.k].name))
 
 template <class R, bool one_type_pair>
 RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(const CloseArrays &a, int c0,
@@ -753,7 +772,7 @@ RHEO_LUBRICATION_INLINE bool PairLubricateBmpoly::close_pair_geometry(const Clos
   const R r = L::sqrt(rsq);
   const R gap = r - 2.0 * RHEO_PREFACTOR(half_radius_sum);
   // Within reach: by rsq (as the candidates are chosen) and by the gap.
-  const R reach = one_type_pair ? L::broadcast(reach_sq[c[0].k]) : RHEO_LANES(reach_sq[q.k]);
+  const R reach = one_type_pair ? RHEO_SPLAT(splat_fields - 1) : RHEO_LANES(reach_sq[q.k]);
   const auto within = L::within(rsq, reach, gap, a.settings.h_cut);
   if (!L::any(within)) return false;
   s.gap = gap;
@@ -781,6 +800,7 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::close_pair_resistances(const C
       p, s.gap, a.settings, [within](R v) { return L::zero_unless(within, v); });
 }
 #undef RHEO_PREFACTOR
+#undef RHEO_SPLAT
 #undef RHEO_LANES
 
 template <class R, bool tally>

@@ -50,6 +50,12 @@ class PairLubricateBmpoly : public Pair {
   std::vector<double> type_radius_;
   std::vector<rheo::lubrication::PairPrefactors> type_prefactors_;
   std::vector<double> type_reach_sq_;
+  // The same per type pair k, as the vector loops' groups of one type pair read them:
+  // the ten prefactors and then reach_sq, each repeated splat_width times, from
+  // type_splat_[(k * splat_fields + field) * splat_width] (a load of as many lanes,
+  // which the products take as a memory operand, instead of a load and a broadcast).
+  static constexpr int splat_fields = 11, splat_width = 8;
+  std::vector<double> type_splat_;
 
   // Candidate pairs: the listed pairs within reach + inner_skin_ (per type pair:
   // type_candidate_sq_) when they were gathered. Valid until LAMMPS rebuilds its lists or
@@ -115,6 +121,7 @@ class PairLubricateBmpoly : public Pair {
     const Candidate *close;
     const rheo::lubrication::PairPrefactors *prefactors;
     const double *reach_sq;
+    const double *splat;    // type_splat_
     const double *x, *v, *omega;
     double *f, *torque;
     rheo::lubrication::Settings settings;
