@@ -1174,7 +1174,10 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
 #undef RHEO_FOUR
   Double4 r2_max{};
   int i = i0;
-  for (; i + 3 < atom->nlocal; i += 4) {
+  // (Read once: for the compiler, the stores below could change them.)
+  const int nlocal = atom->nlocal;
+  const double viscosity = lub_.viscosity;
+  for (; i + 3 < nlocal; i += 4) {
     // The operations of drag_atoms<double>, atom by atom.
     Double4 px, py, pz;
     load_rows4(x + 3 * i, px, py, pz);
@@ -1182,7 +1185,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
     Double4 ua, ub, uc;    // u_inf
     rows_of4(c4.u_x + (c4.g00 * dx + c4.g01 * dy + c4.g02 * dz), c4.u_y + (c4.g11 * dy + c4.g12 * dz),
              c4.u_z + c4.g22 * dz, ua, ub, uc);
-    const auto drag = rheo::lubrication::stokes_drag_coefficients(load4(radius + i), lub_.viscosity);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(load4(radius + i), viscosity);
     Double4 ta, tb, tc, ra, rb, rc;
     spread_over_rows4(drag.translation, ta, tb, tc);
     spread_over_rows4(drag.rotation, ra, rb, rc);
@@ -1265,14 +1268,16 @@ PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
   rows_of8(broadcast8(w.x), broadcast8(w.y), broadcast8(w.z), w_a, w_b, w_c);
   Double8 r2_max{};
   int i = 0;
-  for (; i + 7 < atom->nlocal; i += 8) {
+  const int nlocal = atom->nlocal;    // (read once, as in drag_avx2)
+  const double viscosity = lub_.viscosity;
+  for (; i + 7 < nlocal; i += 8) {
     Double8 px, py, pz;
     load_rows8(x + 3 * i, px, py, pz);
     const Double8 dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
     Double8 ua, ub, uc;    // u_inf
     rows_of8(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
              ua, ub, uc);
-    const auto drag = rheo::lubrication::stokes_drag_coefficients(load8(radius + i), lub_.viscosity);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(load8(radius + i), viscosity);
     Double8 ta, tb, tc, ra, rb, rc;
     spread_over_rows8(drag.translation, ta, tb, tc);
     spread_over_rows8(drag.rotation, ra, rb, rc);
