@@ -873,27 +873,28 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, i
   // pass of both was too long for that: the log's wait showed).
   constexpr int block = 64 / lanes;
   CloseStage<R> stage[block];
-  bool staged[block];
+  enum : unsigned char { out_of_reach, one_type_pair, mixed };
+  unsigned char staged[block];
   const int ngroups = (nclose - c0) / lanes;
   for (int g0 = 0; g0 < ngroups; g0 += block) {
     const int nb = ngroups - g0 < block ? ngroups - g0 : block;
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
-      staged[b] = close[c].k == close[c + lanes - 1].k
-          ? close_pair_geometry<R, true>(a, c, stage[b])
-          : close_pair_geometry<R, false>(a, c, stage[b]);
+      if (close[c].k == close[c + lanes - 1].k)
+        staged[b] = close_pair_geometry<R, true>(a, c, stage[b]) ? one_type_pair : out_of_reach;
+      else
+        staged[b] = close_pair_geometry<R, false>(a, c, stage[b]) ? mixed : out_of_reach;
     }
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
-      if (!staged[b]) continue;
-      if (close[c].k == close[c + lanes - 1].k)
+      if (staged[b] == one_type_pair)
         close_pair_resistances<R, true>(a, c, stage[b]);
-      else
+      else if (staged[b] == mixed)
         close_pair_resistances<R, false>(a, c, stage[b]);
     }
     for (int b = 0; b < nb; b++) {
       const int c = c0 + lanes * (g0 + b);
-      if (staged[b]) close_pair_apply<R, tally>(a, c, stage[b]);
+      if (staged[b] != out_of_reach) close_pair_apply<R, tally>(a, c, stage[b]);
     }
   }
   return c0 + lanes * ngroups;
