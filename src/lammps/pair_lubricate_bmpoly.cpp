@@ -238,24 +238,20 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
   // (Displacements since the close list's build: see the header.) A rebuild is told by
   // the list's build step, not only by ago: with `pair_modify compute no` this style
   // skips steps, and a rebuild may fall among them (owned and ghost atoms renumbered).
+  // Owned atoms' radii are compared with those at the gathering (each candidate's
+  // tabulation was decided then) in the same loop: a changed radius counts as an infinite
+  // displacement, so every rank gathers again (a ghost's radius is its owner's, copied
+  // by LAMMPS: checked on the owner's rank).
   const bool reuse = pair_terms_on_ && candidates_valid_ && neighbor->ago != 0 &&
       neighbor->lastcall == gathered_from_build_;
   double displacement_sq = 0;
   if (drag_on_)
     displacement_sq = reuse ? compute_drag<true>() : compute_drag<false>();
   else if (reuse)
-    displacement_sq = max_displacement_sq(x_at_close_build_);
+    displacement_sq = owned_radii_unchanged() ? max_displacement_sq(x_at_close_build_) : HUGE_VAL;
   if (pair_terms_on_) {
-    // Radii are compared bit for bit with those at the gathering (owned and ghost atoms:
-    // each candidate's tabulation was decided then); a local decision, after the
-    // collective check.
     bool rebuild_close = true;
-    bool valid = reuse && candidates_still_valid(displacement_sq, rebuild_close);
-    if (valid) {
-      const int nall = atom->nlocal + atom->nghost;
-      valid = static_cast<int>(radius_at_gathering_.size()) == nall &&
-          std::memcmp(atom->radius, radius_at_gathering_.data(), nall * sizeof(double)) == 0;
-    }
+    const bool valid = reuse && candidates_still_valid(displacement_sq, rebuild_close);
     if (!valid) {
       gather_candidates();
       rebuild_close = true;
@@ -357,6 +353,15 @@ double PairLubricateBmpoly::max_displacement_sq(const std::vector<double> &posit
     d2 = r2 > d2 ? r2 : d2;
   }
   return d2;
+}
+
+bool PairLubricateBmpoly::owned_radii_unchanged() const
+{
+  const int nlocal = atom->nlocal;
+  if (static_cast<int>(radius_at_gathering_.size()) < nlocal) return false;
+  for (int i = 0; i < nlocal; i++)
+    if (atom->radius[i] != radius_at_gathering_[i]) return false;
+  return true;
 }
 
 double PairLubricateBmpoly::image_shift(const double *h0) const
@@ -1142,7 +1147,10 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
     torque[i].x += out[3][lane];
     torque[i].y += out[4][lane];
     torque[i].z += out[5][lane];
-    if (measure_displacement) d2 = out[6][lane] > d2 ? out[6][lane] : d2;
+    if (measure_displacement) {
+      d2 = out[6][lane] > d2 ? out[6][lane] : d2;
+      if (radius[i] != radius_at_gathering_[i]) d2 = HUGE_VAL;
+    }
   }
 }
 
@@ -1174,6 +1182,9 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
           Double4{w.y, w.z, w.x, w.y}, Double4{w.z, w.x, w.y, w.z}};
 #undef RHEO_FOUR
   Double4 r2_max{};
+  typedef long long Mask4 __attribute__((vector_size(32)));
+  Mask4 radius_changed{};
+  const double *r0 = radius_at_gathering_.data();
   int i = i0;
   // (Read once: for the compiler, the stores below could change them.)
   const int nlocal = atom->nlocal;
@@ -1186,7 +1197,8 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
     Double4 ua, ub, uc;    // u_inf
     rows_of4(c4.u_x + (c4.g00 * dx + c4.g01 * dy + c4.g02 * dz), c4.u_y + (c4.g11 * dy + c4.g12 * dz),
              c4.u_z + c4.g22 * dz, ua, ub, uc);
-    const auto drag = rheo::lubrication::stokes_drag_coefficients(load4(radius + i), viscosity);
+    const Double4 a = load4(radius + i);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
     Double4 ta, tb, tc, ra, rb, rc;
     spread_over_rows4(drag.translation, ta, tb, tc);
     spread_over_rows4(drag.rotation, ra, rb, rc);
@@ -1204,10 +1216,13 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
       const Double4 ex = px - qx, ey = py - qy, ez = pz - qz;
       const Double4 r2 = ex * ex + ey * ey + ez * ez;
       r2_max = r2 > r2_max ? r2 : r2_max;
+      radius_changed |= a != load4(r0 + i);
     }
   }
-  if (measure_displacement)
+  if (measure_displacement) {
     for (int lane = 0; lane < 4; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
+    for (int lane = 0; lane < 4; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
+  }
   return i;
 }
 #endif
@@ -1268,6 +1283,8 @@ PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
   Double8 w_a, w_b, w_c;    // omega_inf over the rows of eight atoms
   rows_of8(broadcast8(w.x), broadcast8(w.y), broadcast8(w.z), w_a, w_b, w_c);
   Double8 r2_max{};
+  Mask8 radius_changed{};
+  const double *r0 = radius_at_gathering_.data();
   int i = 0;
   const int nlocal = atom->nlocal;    // (read once, as in drag_avx2)
   const double viscosity = lub_.viscosity;
@@ -1278,7 +1295,8 @@ PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
     Double8 ua, ub, uc;    // u_inf
     rows_of8(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
              ua, ub, uc);
-    const auto drag = rheo::lubrication::stokes_drag_coefficients(load8(radius + i), viscosity);
+    const Double8 a = load8(radius + i);
+    const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
     Double8 ta, tb, tc, ra, rb, rc;
     spread_over_rows8(drag.translation, ta, tb, tc);
     spread_over_rows8(drag.rotation, ra, rb, rc);
@@ -1296,10 +1314,13 @@ PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
       const Double8 ex = px - qx, ey = py - qy, ez = pz - qz;
       const Double8 r2 = ex * ex + ey * ey + ez * ez;
       r2_max = r2 > r2_max ? r2 : r2_max;
+      radius_changed |= a != load8(r0 + i);
     }
   }
-  if (measure_displacement)
+  if (measure_displacement) {
     for (int lane = 0; lane < 8; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
+    for (int lane = 0; lane < 8; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
+  }
   return i;
 }
 #endif
@@ -1319,7 +1340,8 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
   double strain_rate[6];
   imposed.strain_rate(strain_rate);
 
-  if (measure_displacement && 3 * nlocal != static_cast<int>(x_at_close_build_.size())) {
+  if (measure_displacement && (3 * nlocal != static_cast<int>(x_at_close_build_.size()) ||
+                               nlocal > static_cast<int>(radius_at_gathering_.size()))) {
     compute_drag<false>();
     return HUGE_VAL;    // atoms changed: gather again
   }

@@ -111,6 +111,8 @@ class PairLubricateBmpoly : public Pair {
   double image_shift(const double *box_then) const;
   // Of owned atoms since positions x0 (3 per atom) were taken.
   double max_displacement_sq(const std::vector<double> &x0) const;
+  // Owned atoms' radii as at the gathering (the drag loops check this themselves).
+  bool owned_radii_unchanged() const;
   void allocate();
   void build_close_list();
   void compute_pair_terms(bool rebuild_close);
@@ -152,7 +154,8 @@ class PairLubricateBmpoly : public Pair {
   bool use_avx2_ = false;    // the CPU has AVX2 and FMA (set at init)
   bool use_avx512_ = false;    // and AVX-512 F, DQ, VL
   // Adds the drag; returns the largest squared displacement of an owned atom since the
-  // candidates were gathered when asked to measure it (one loop over the atoms).
+  // close list's build when asked to measure it (one loop over the atoms), or HUGE_VAL if
+  // an owned atom's radius is not the one at the gathering.
   template <bool measure_displacement> double compute_drag();
   struct DragFlow {    // the imposed flow of this step
     double gradient[3][3];

@@ -235,21 +235,26 @@ TEST(PairLubricateBmpoly, RadiiChangedDuringARunAreUsed) {
   // spheres' diameter 2 -> 1.98 over 400 steps, atoms held in
   // place: their pairs leave the tabulated prefactors (radius no longer the type's) and
   // the candidates must follow the radii. Same loads as with everything gathered again
-  // at every step, to round-off.
-  Loads loads[2];
-  int n = 0;
-  for (const std::string check : {"yes", "no"}) {
-    Lmp l;
-    l.cmds({"atom_style sphere 1", "comm_modify mode single vel yes", "newton off",
-            "read_data " + packing_file(), "neigh_modify every 1 delay 0 check " + check});
-    l.cmds(kLubricationOnly);
-    l.cmds({"group small type 2", "variable d equal 2.0-0.02*elapsed/400", "timestep 0.001",
-            "fix 1 all move linear 0 0 0", "fix 2 small adapt 1 atom diameter v_d", "run 400"});
-    EXPECT_NEAR(l.lmp->atom->radius[0] + l.lmp->atom->radius[199], 2.39, 0.02);
-    loads[n++] = loads_of(l.lmp);
+  // at every step, to round-off. With the drag off (radii checked on their own) and on
+  // (checked in the drag loop).
+  const std::vector<std::string> with_drag = {"pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0",
+                                              "pair_coeff * *"};
+  for (const auto& lines : {kLubricationOnly, with_drag}) {
+    Loads loads[2];
+    int n = 0;
+    for (const std::string check : {"yes", "no"}) {
+      Lmp l;
+      l.cmds({"atom_style sphere 1", "comm_modify mode single vel yes", "newton off",
+              "read_data " + packing_file(), "neigh_modify every 1 delay 0 check " + check});
+      l.cmds(lines);
+      l.cmds({"group small type 2", "variable d equal 2.0-0.02*elapsed/400", "timestep 0.001",
+              "fix 1 all move linear 0 0 0", "fix 2 small adapt 1 atom diameter v_d", "run 400"});
+      EXPECT_NEAR(l.lmp->atom->radius[0] + l.lmp->atom->radius[199], 2.39, 0.02);
+      loads[n++] = loads_of(l.lmp);
+    }
+    ASSERT_GT(max_abs(loads[0]), 1e-2);
+    EXPECT_LT(max_difference(loads[0], loads[1]), 1e-12 * max_abs(loads[0])) << lines[0];
   }
-  ASSERT_GT(max_abs(loads[0]), 1e-2);
-  EXPECT_LT(max_difference(loads[0], loads[1]), 1e-12 * max_abs(loads[0]));
 }
 
 TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
