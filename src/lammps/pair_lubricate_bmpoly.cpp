@@ -404,6 +404,9 @@ namespace {
 // One number per pair: a double, or a Double4 holding four pairs (see
 // lubrication_resistance.h: the lanes give the double version's numbers bit for bit).
 template <class R> struct Lanes;
+// Consecutive atoms' rows (x y z of each, one after another) as vectors: AtomRows<R>::count
+// atoms' triples are three vectors of R (see load_rows4, rows_of4, spread_over_rows4).
+template <class R> struct AtomRows;
 template <> struct Lanes<double> {
   static constexpr int count = 1;
   template <class G> static double gather(G g) { return g(0); }
@@ -1155,15 +1158,15 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
-// Atoms [i0, i0 + 4 m) four at a time (AVX2, no FMA: the double loop's numbers); returns
-// the end.
-// Only u_inf needs x, y and z apart (positions transposed in, u_inf back to rows): the
-// drag itself is a coefficient per atom times (v - u_inf) and (omega - omega_inf), done
-// on whole rows; the flow's numbers are stored four-wide, read as memory operands.
-template <bool measure_displacement>
-__attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const DragFlow &flow,
-                                                                   double &d2)
+// Atoms [i0, i0 + n m) n = AtomRows<R>::count at a time (no FMA: the double loop's numbers,
+// operation for operation); returns the end. Only u_inf needs x, y and z apart
+// (positions transposed in, u_inf back to rows): the drag itself is a coefficient per
+// atom times (v - u_inf) and (omega - omega_inf), done on whole rows.
+template <class R, bool measure_displacement>
+RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlow &flow, double &d2)
 {
+  using A = AtomRows<R>;
+  constexpr int n = A::count;
   const double *x = rows<const double>(atom->x);
   const double *v = rows<const double>(atom->v);
   const double *omega = rows<const double>(atom->omega);
@@ -1171,59 +1174,82 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
   double *torque = rows<double>(atom->torque);
   const double *radius = atom->radius;
   const double *x0 = x_at_close_build_.data();
-  const auto &g = flow.gradient;
-#define RHEO_FOUR(s) Double4{s, s, s, s}    // (a lambda would be a non-AVX call for clang)
-  const Vec3 &w = flow.omega_inf;
-  const struct {
-    Double4 g00, g01, g02, g11, g12, g22, lo_x, lo_y, lo_z, u_x, u_y, u_z, w_a, w_b, w_c;
-  } c4 = {RHEO_FOUR(g[0][0]), RHEO_FOUR(g[0][1]), RHEO_FOUR(g[0][2]), RHEO_FOUR(g[1][1]),  RHEO_FOUR(g[1][2]),
-          RHEO_FOUR(g[2][2]), RHEO_FOUR(flow.lo.x), RHEO_FOUR(flow.lo.y), RHEO_FOUR(flow.lo.z), RHEO_FOUR(flow.u_lo.x),
-          RHEO_FOUR(flow.u_lo.y), RHEO_FOUR(flow.u_lo.z), Double4{w.x, w.y, w.z, w.x},
-          Double4{w.y, w.z, w.x, w.y}, Double4{w.z, w.x, w.y, w.z}};
-#undef RHEO_FOUR
-  Double4 r2_max{};
-  typedef long long Mask4 __attribute__((vector_size(32)));
-  Mask4 radius_changed{};
   const double *r0 = radius_at_gathering_.data();
-  int i = i0;
+  const auto &g = flow.gradient;
+  const R g00 = A::broadcast(g[0][0]), g01 = A::broadcast(g[0][1]), g02 = A::broadcast(g[0][2]);
+  const R g11 = A::broadcast(g[1][1]), g12 = A::broadcast(g[1][2]), g22 = A::broadcast(g[2][2]);
+  const R lo_x = A::broadcast(flow.lo.x), lo_y = A::broadcast(flow.lo.y), lo_z = A::broadcast(flow.lo.z);
+  const R u_x = A::broadcast(flow.u_lo.x), u_y = A::broadcast(flow.u_lo.y), u_z = A::broadcast(flow.u_lo.z);
+  R w_a, w_b, w_c;    // omega_inf over the rows of n atoms
+  A::rows_of(A::broadcast(flow.omega_inf.x), A::broadcast(flow.omega_inf.y),
+             A::broadcast(flow.omega_inf.z), w_a, w_b, w_c);
+  R r2_max{};
+  decltype(R{} != R{}) radius_changed{};
   // (Read once: for the compiler, the stores below could change them.)
   const int nlocal = atom->nlocal;
   const double viscosity = lub_.viscosity;
-  for (; i + 3 < nlocal; i += 4) {
-    // The operations of drag_atoms<double>, atom by atom.
-    Double4 px, py, pz;
-    load_rows4(x + 3 * i, px, py, pz);
-    const Double4 dx = px - c4.lo_x, dy = py - c4.lo_y, dz = pz - c4.lo_z;
-    Double4 ua, ub, uc;    // u_inf
-    rows_of4(c4.u_x + (c4.g00 * dx + c4.g01 * dy + c4.g02 * dz), c4.u_y + (c4.g11 * dy + c4.g12 * dz),
-             c4.u_z + c4.g22 * dz, ua, ub, uc);
-    const Double4 a = load4(radius + i);
+  int i = i0;
+  for (; i + n - 1 < nlocal; i += n) {
+    R px, py, pz;
+    A::load_rows(x + 3 * i, px, py, pz);
+    const R dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
+    R ua, ub, uc;    // u_inf
+    A::rows_of(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
+               ua, ub, uc);
+    const R a = A::load(radius + i);
     const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
-    Double4 ta, tb, tc, ra, rb, rc;
-    spread_over_rows4(drag.translation, ta, tb, tc);
-    spread_over_rows4(drag.rotation, ra, rb, rc);
+    R ta, tb, tc, ra, rb, rc;
+    A::spread_over_rows(drag.translation, ta, tb, tc);
+    A::spread_over_rows(drag.rotation, ra, rb, rc);
     double *fi = f + 3 * i, *ti = torque + 3 * i;
     const double *vi = v + 3 * i, *wi = omega + 3 * i;
-    store4(fi, load4(fi) + ta * (load4(vi) - ua));
-    store4(fi + 4, load4(fi + 4) + tb * (load4(vi + 4) - ub));
-    store4(fi + 8, load4(fi + 8) + tc * (load4(vi + 8) - uc));
-    store4(ti, load4(ti) + ra * (load4(wi) - c4.w_a));
-    store4(ti + 4, load4(ti + 4) + rb * (load4(wi + 4) - c4.w_b));
-    store4(ti + 8, load4(ti + 8) + rc * (load4(wi + 8) - c4.w_c));
+    A::store(fi, A::load(fi) + ta * (A::load(vi) - ua));
+    A::store(fi + n, A::load(fi + n) + tb * (A::load(vi + n) - ub));
+    A::store(fi + 2 * n, A::load(fi + 2 * n) + tc * (A::load(vi + 2 * n) - uc));
+    A::store(ti, A::load(ti) + ra * (A::load(wi) - w_a));
+    A::store(ti + n, A::load(ti + n) + rb * (A::load(wi + n) - w_b));
+    A::store(ti + 2 * n, A::load(ti + 2 * n) + rc * (A::load(wi + 2 * n) - w_c));
     if (measure_displacement) {
-      Double4 qx, qy, qz;
-      load_rows4(x0 + 3 * i, qx, qy, qz);
-      const Double4 ex = px - qx, ey = py - qy, ez = pz - qz;
-      const Double4 r2 = ex * ex + ey * ey + ez * ez;
+      R qx, qy, qz;
+      A::load_rows(x0 + 3 * i, qx, qy, qz);
+      const R ex = px - qx, ey = py - qy, ez = pz - qz;
+      const R r2 = ex * ex + ey * ey + ez * ez;
       r2_max = r2 > r2_max ? r2 : r2_max;
-      radius_changed |= a != load4(r0 + i);
+      radius_changed |= a != A::load(r0 + i);
     }
   }
   if (measure_displacement) {
-    for (int lane = 0; lane < 4; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
-    for (int lane = 0; lane < 4; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
+    for (int lane = 0; lane < n; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
+    for (int lane = 0; lane < n; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
   }
   return i;
+}
+
+namespace {
+template <> struct AtomRows<Double4> {
+  static constexpr int count = 4;
+  RHEO_LUBRICATION_INLINE static Double4 load(const double *p) { return load4(p); }
+  RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { store4(p, v); }
+  RHEO_LUBRICATION_INLINE static Double4 broadcast(double s) { return Double4{s, s, s, s}; }
+  RHEO_LUBRICATION_INLINE static void load_rows(const double *p, Double4 &x, Double4 &y, Double4 &z) {
+    load_rows4(p, x, y, z);
+  }
+  RHEO_LUBRICATION_INLINE static void rows_of(Double4 x, Double4 y, Double4 z, Double4 &a, Double4 &b,
+                                              Double4 &c) {
+    rows_of4(x, y, z, a, b, c);
+  }
+  RHEO_LUBRICATION_INLINE static void spread_over_rows(Double4 v, Double4 &a, Double4 &b, Double4 &c) {
+    spread_over_rows4(v, a, b, c);
+  }
+};
+}  // namespace
+
+// Four atoms at a time (AVX2).
+template <bool measure_displacement>
+__attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const DragFlow &flow,
+                                                                   double &d2)
+{
+  return drag_rows<Double4, measure_displacement>(i0, flow, d2);
 }
 #endif
 
@@ -1260,68 +1286,31 @@ RHEO_LUBRICATION_INLINE Double8 load8(const double *p) {
   return v;
 }
 RHEO_LUBRICATION_INLINE void store8(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
+
+template <> struct AtomRows<Double8> {
+  static constexpr int count = 8;
+  RHEO_LUBRICATION_INLINE static Double8 load(const double *p) { return load8(p); }
+  RHEO_LUBRICATION_INLINE static void store(double *p, Double8 v) { store8(p, v); }
+  RHEO_LUBRICATION_INLINE static Double8 broadcast(double s) { return broadcast8(s); }
+  RHEO_LUBRICATION_INLINE static void load_rows(const double *p, Double8 &x, Double8 &y, Double8 &z) {
+    load_rows8(p, x, y, z);
+  }
+  RHEO_LUBRICATION_INLINE static void rows_of(Double8 x, Double8 y, Double8 z, Double8 &a, Double8 &b,
+                                              Double8 &c) {
+    rows_of8(x, y, z, a, b, c);
+  }
+  RHEO_LUBRICATION_INLINE static void spread_over_rows(Double8 v, Double8 &a, Double8 &b, Double8 &c) {
+    spread_over_rows8(v, a, b, c);
+  }
+};
 }  // namespace
 
-// Atoms [0, 8 m) eight at a time, as drag_avx2 (the same operations per atom); returns 8 m.
+// Atoms [0, 8 m) eight at a time (AVX-512), as drag_avx2; returns 8 m.
 template <bool measure_displacement>
 __attribute__((target("avx512f,avx512dq,avx512vl"))) int
 PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
 {
-  const double *x = rows<const double>(atom->x);
-  const double *v = rows<const double>(atom->v);
-  const double *omega = rows<const double>(atom->omega);
-  double *f = rows<double>(atom->f);
-  double *torque = rows<double>(atom->torque);
-  const double *radius = atom->radius;
-  const double *x0 = x_at_close_build_.data();
-  const auto &g = flow.gradient;
-  const Vec3 &w = flow.omega_inf;
-  const Double8 g00 = broadcast8(g[0][0]), g01 = broadcast8(g[0][1]), g02 = broadcast8(g[0][2]);
-  const Double8 g11 = broadcast8(g[1][1]), g12 = broadcast8(g[1][2]), g22 = broadcast8(g[2][2]);
-  const Double8 lo_x = broadcast8(flow.lo.x), lo_y = broadcast8(flow.lo.y), lo_z = broadcast8(flow.lo.z);
-  const Double8 u_x = broadcast8(flow.u_lo.x), u_y = broadcast8(flow.u_lo.y), u_z = broadcast8(flow.u_lo.z);
-  Double8 w_a, w_b, w_c;    // omega_inf over the rows of eight atoms
-  rows_of8(broadcast8(w.x), broadcast8(w.y), broadcast8(w.z), w_a, w_b, w_c);
-  Double8 r2_max{};
-  Mask8 radius_changed{};
-  const double *r0 = radius_at_gathering_.data();
-  int i = 0;
-  const int nlocal = atom->nlocal;    // (read once, as in drag_avx2)
-  const double viscosity = lub_.viscosity;
-  for (; i + 7 < nlocal; i += 8) {
-    Double8 px, py, pz;
-    load_rows8(x + 3 * i, px, py, pz);
-    const Double8 dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
-    Double8 ua, ub, uc;    // u_inf
-    rows_of8(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
-             ua, ub, uc);
-    const Double8 a = load8(radius + i);
-    const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
-    Double8 ta, tb, tc, ra, rb, rc;
-    spread_over_rows8(drag.translation, ta, tb, tc);
-    spread_over_rows8(drag.rotation, ra, rb, rc);
-    double *fi = f + 3 * i, *ti = torque + 3 * i;
-    const double *vi = v + 3 * i, *wi = omega + 3 * i;
-    store8(fi, load8(fi) + ta * (load8(vi) - ua));
-    store8(fi + 8, load8(fi + 8) + tb * (load8(vi + 8) - ub));
-    store8(fi + 16, load8(fi + 16) + tc * (load8(vi + 16) - uc));
-    store8(ti, load8(ti) + ra * (load8(wi) - w_a));
-    store8(ti + 8, load8(ti + 8) + rb * (load8(wi + 8) - w_b));
-    store8(ti + 16, load8(ti + 16) + rc * (load8(wi + 16) - w_c));
-    if (measure_displacement) {
-      Double8 qx, qy, qz;
-      load_rows8(x0 + 3 * i, qx, qy, qz);
-      const Double8 ex = px - qx, ey = py - qy, ez = pz - qz;
-      const Double8 r2 = ex * ex + ey * ey + ez * ez;
-      r2_max = r2 > r2_max ? r2 : r2_max;
-      radius_changed |= a != load8(r0 + i);
-    }
-  }
-  if (measure_displacement) {
-    for (int lane = 0; lane < 8; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
-    for (int lane = 0; lane < 8; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
-  }
-  return i;
+  return drag_rows<Double8, measure_displacement>(0, flow, d2);
 }
 #endif
 
