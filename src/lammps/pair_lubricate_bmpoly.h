@@ -79,7 +79,7 @@ class PairLubricateBmpoly : public Pair {
   static constexpr int padding = 0;
   // Sorted by k at the gathering (own-prefactor pairs last, from tabulated_candidates_
   // on), so that the close pairs come in runs of one type pair: four pairs of a run share
-  // their prefactors, broadcast instead of gathered lane by lane.
+  // their prefactors, read from type_splat_ instead of gathered lane by lane.
   std::vector<Candidate> candidates_;
   int tabulated_candidates_ = 0;
   // Close list: the tabulated candidates within reach + close_margin_ (per type pair:
@@ -88,7 +88,8 @@ class PairLubricateBmpoly : public Pair {
   // build), i.e. every ~150 steps instead of filtering the candidates every step;
   // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
   // D <= D' + moved_at_close_build_ (the largest displacement since the gathering when the
-  // list was built), so the displacement measured each step is D' only.
+  // list was built), so the displacement measured each step is D' only. nclose_ includes
+  // the padding to whole vector groups (type pair `padding`, see build_close_list).
   std::vector<Candidate> close_;
   int nclose_ = 0;
   std::vector<double> type_candidate_sq_, type_close_sq_;
