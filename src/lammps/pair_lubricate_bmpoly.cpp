@@ -404,9 +404,6 @@ namespace {
 // One number per pair: a double, or a Double4 holding four pairs (see
 // lubrication_resistance.h: the lanes give the double version's numbers bit for bit).
 template <class R> struct Lanes;
-// Consecutive atoms' rows (x y z of each, one after another) as vectors: AtomRows<R>::count
-// atoms' triples are three vectors of R (see load_rows4, rows_of4, spread_over_rows4).
-template <class R> struct AtomRows;
 template <> struct Lanes<double> {
   static constexpr int count = 1;
   template <class G> static double gather(G g) { return g(0); }
@@ -515,7 +512,7 @@ template <> struct Lanes<Double4> {
 typedef long long Index4 __attribute__((vector_size(32)));
 #define RHEO_SHUFFLE(a, b, i, j, k, l) __builtin_shuffle(a, b, Index4{i, j, k, l})
 #endif
-RHEO_LUBRICATION_INLINE void load_rows4(const double *p, Double4 &x, Double4 &y, Double4 &z) {
+RHEO_LUBRICATION_INLINE void load_rows(const double *p, Double4 &x, Double4 &y, Double4 &z) {
   Double4 a, b, c;    // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
   std::memcpy(&a, p, sizeof a);
   std::memcpy(&b, p + 4, sizeof b);
@@ -524,14 +521,14 @@ RHEO_LUBRICATION_INLINE void load_rows4(const double *p, Double4 &x, Double4 &y,
   y = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
   z = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
 }
-RHEO_LUBRICATION_INLINE void rows_of4(Double4 x, Double4 y, Double4 z, Double4 &a, Double4 &b,
-                                      Double4 &c) {
+RHEO_LUBRICATION_INLINE void rows_of(Double4 x, Double4 y, Double4 z, Double4 &a, Double4 &b,
+                                     Double4 &c) {
   a = RHEO_SHUFFLE(RHEO_SHUFFLE(x, y, 0, 4, 1, 1), z, 0, 1, 4, 2);
   b = RHEO_SHUFFLE(RHEO_SHUFFLE(y, z, 1, 5, 1, 2), x, 0, 1, 6, 3);
   c = RHEO_SHUFFLE(RHEO_SHUFFLE(z, x, 2, 7, 2, 3), y, 0, 1, 7, 3);
 }
 // One number per atom spread over the four atoms' rows: c0 c0 c0 c1 | c1 c1 c2 c2 | c2 c3 c3 c3.
-RHEO_LUBRICATION_INLINE void spread_over_rows4(Double4 v, Double4 &a, Double4 &b, Double4 &c) {
+RHEO_LUBRICATION_INLINE void spread_over_rows(Double4 v, Double4 &a, Double4 &b, Double4 &c) {
   a = RHEO_SHUFFLE(v, v, 0, 0, 0, 1);
   b = RHEO_SHUFFLE(v, v, 1, 1, 2, 2);
   c = RHEO_SHUFFLE(v, v, 2, 3, 3, 3);
@@ -645,6 +642,30 @@ template <> struct Lanes<Double8> {
   RHEO_LUBRICATION_INLINE static Double8 sqrt(Double8 v) { return sqrt_lanes8(v); }
   RHEO_LUBRICATION_INLINE static bool any(int m) { return m != 0; }
 };
+
+// Eight consecutive atoms' triples (24 doubles, three registers) as x, y and z lanes, and
+// back: two two-register permutations (vpermt2pd) per vector.
+RHEO_LUBRICATION_INLINE void load_rows(const double *p, Double8 &x, Double8 &y, Double8 &z) {
+  Double8 a, b, c;    // x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
+  std::memcpy(&a, p, sizeof a);
+  std::memcpy(&b, p + 8, sizeof b);
+  std::memcpy(&c, p + 16, sizeof c);
+  x = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 0, 3, 6, 9, 12, 15, 0, 0), c, 0, 1, 2, 3, 4, 5, 10, 13);
+  y = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 1, 4, 7, 10, 13, 0, 0, 0), c, 0, 1, 2, 3, 4, 8, 11, 14);
+  z = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 2, 5, 8, 11, 14, 0, 0, 0), c, 0, 1, 2, 3, 4, 9, 12, 15);
+}
+RHEO_LUBRICATION_INLINE void rows_of(Double8 x, Double8 y, Double8 z, Double8 &a, Double8 &b,
+                                     Double8 &c) {
+  a = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 8, 0, 1, 9, 0, 2, 10), z, 0, 1, 8, 3, 4, 9, 6, 7);
+  b = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 3, 11, 0, 4, 12, 0, 5), z, 10, 1, 2, 11, 4, 5, 12, 7);
+  c = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 13, 0, 6, 14, 0, 7, 15, 0), z, 0, 13, 2, 3, 14, 5, 6, 15);
+}
+// One number per atom spread over the eight atoms' rows (vpermpd).
+RHEO_LUBRICATION_INLINE void spread_over_rows(Double8 v, Double8 &a, Double8 &b, Double8 &c) {
+  a = __builtin_shuffle(v, Index8{0, 0, 0, 1, 1, 1, 2, 2});
+  b = __builtin_shuffle(v, Index8{2, 3, 3, 3, 4, 4, 4, 5});
+  c = __builtin_shuffle(v, Index8{5, 5, 6, 6, 6, 7, 7, 7});
+}
 #undef RHEO_SHUFFLE8
 #endif
 }  // namespace
@@ -1158,15 +1179,15 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
-// Atoms [i0, i0 + n m) n = AtomRows<R>::count at a time (no FMA: the double loop's numbers,
+// Atoms [i0, i0 + n m), n = Lanes<R>::count at a time (no FMA: the double loop's numbers,
 // operation for operation); returns the end. Only u_inf needs x, y and z apart
 // (positions transposed in, u_inf back to rows): the drag itself is a coefficient per
 // atom times (v - u_inf) and (omega - omega_inf), done on whole rows.
 template <class R, bool measure_displacement>
 RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlow &flow, double &d2)
 {
-  using A = AtomRows<R>;
-  constexpr int n = A::count;
+  using L = Lanes<R>;
+  constexpr int n = L::count;
   const double *x = rows<const double>(atom->x);
   const double *v = rows<const double>(atom->v);
   const double *omega = rows<const double>(atom->omega);
@@ -1176,13 +1197,13 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
   const double *x0 = x_at_close_build_.data();
   const double *r0 = radius_at_gathering_.data();
   const auto &g = flow.gradient;
-  const R g00 = A::broadcast(g[0][0]), g01 = A::broadcast(g[0][1]), g02 = A::broadcast(g[0][2]);
-  const R g11 = A::broadcast(g[1][1]), g12 = A::broadcast(g[1][2]), g22 = A::broadcast(g[2][2]);
-  const R lo_x = A::broadcast(flow.lo.x), lo_y = A::broadcast(flow.lo.y), lo_z = A::broadcast(flow.lo.z);
-  const R u_x = A::broadcast(flow.u_lo.x), u_y = A::broadcast(flow.u_lo.y), u_z = A::broadcast(flow.u_lo.z);
+  const R g00 = L::broadcast(g[0][0]), g01 = L::broadcast(g[0][1]), g02 = L::broadcast(g[0][2]);
+  const R g11 = L::broadcast(g[1][1]), g12 = L::broadcast(g[1][2]), g22 = L::broadcast(g[2][2]);
+  const R lo_x = L::broadcast(flow.lo.x), lo_y = L::broadcast(flow.lo.y), lo_z = L::broadcast(flow.lo.z);
+  const R u_x = L::broadcast(flow.u_lo.x), u_y = L::broadcast(flow.u_lo.y), u_z = L::broadcast(flow.u_lo.z);
   R w_a, w_b, w_c;    // omega_inf over the rows of n atoms
-  A::rows_of(A::broadcast(flow.omega_inf.x), A::broadcast(flow.omega_inf.y),
-             A::broadcast(flow.omega_inf.z), w_a, w_b, w_c);
+  rows_of(L::broadcast(flow.omega_inf.x), L::broadcast(flow.omega_inf.y),
+          L::broadcast(flow.omega_inf.z), w_a, w_b, w_c);
   R r2_max{};
   decltype(R{} != R{}) radius_changed{};
   // (Read once: for the compiler, the stores below could change them.)
@@ -1191,31 +1212,31 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
   int i = i0;
   for (; i + n - 1 < nlocal; i += n) {
     R px, py, pz;
-    A::load_rows(x + 3 * i, px, py, pz);
+    load_rows(x + 3 * i, px, py, pz);
     const R dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
     R ua, ub, uc;    // u_inf
-    A::rows_of(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
-               ua, ub, uc);
-    const R a = A::load(radius + i);
+    rows_of(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
+            ua, ub, uc);
+    const R a = L::load(radius + i);
     const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
     R ta, tb, tc, ra, rb, rc;
-    A::spread_over_rows(drag.translation, ta, tb, tc);
-    A::spread_over_rows(drag.rotation, ra, rb, rc);
+    spread_over_rows(drag.translation, ta, tb, tc);
+    spread_over_rows(drag.rotation, ra, rb, rc);
     double *fi = f + 3 * i, *ti = torque + 3 * i;
     const double *vi = v + 3 * i, *wi = omega + 3 * i;
-    A::store(fi, A::load(fi) + ta * (A::load(vi) - ua));
-    A::store(fi + n, A::load(fi + n) + tb * (A::load(vi + n) - ub));
-    A::store(fi + 2 * n, A::load(fi + 2 * n) + tc * (A::load(vi + 2 * n) - uc));
-    A::store(ti, A::load(ti) + ra * (A::load(wi) - w_a));
-    A::store(ti + n, A::load(ti + n) + rb * (A::load(wi + n) - w_b));
-    A::store(ti + 2 * n, A::load(ti + 2 * n) + rc * (A::load(wi + 2 * n) - w_c));
+    L::store(fi, L::load(fi) + ta * (L::load(vi) - ua));
+    L::store(fi + n, L::load(fi + n) + tb * (L::load(vi + n) - ub));
+    L::store(fi + 2 * n, L::load(fi + 2 * n) + tc * (L::load(vi + 2 * n) - uc));
+    L::store(ti, L::load(ti) + ra * (L::load(wi) - w_a));
+    L::store(ti + n, L::load(ti + n) + rb * (L::load(wi + n) - w_b));
+    L::store(ti + 2 * n, L::load(ti + 2 * n) + rc * (L::load(wi + 2 * n) - w_c));
     if (measure_displacement) {
       R qx, qy, qz;
-      A::load_rows(x0 + 3 * i, qx, qy, qz);
+      load_rows(x0 + 3 * i, qx, qy, qz);
       const R ex = px - qx, ey = py - qy, ez = pz - qz;
       const R r2 = ex * ex + ey * ey + ez * ez;
       r2_max = r2 > r2_max ? r2 : r2_max;
-      radius_changed |= a != A::load(r0 + i);
+      radius_changed |= a != L::load(r0 + i);
     }
   }
   if (measure_displacement) {
@@ -1224,25 +1245,6 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
   }
   return i;
 }
-
-namespace {
-template <> struct AtomRows<Double4> {
-  static constexpr int count = 4;
-  RHEO_LUBRICATION_INLINE static Double4 load(const double *p) { return load4(p); }
-  RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { store4(p, v); }
-  RHEO_LUBRICATION_INLINE static Double4 broadcast(double s) { return Double4{s, s, s, s}; }
-  RHEO_LUBRICATION_INLINE static void load_rows(const double *p, Double4 &x, Double4 &y, Double4 &z) {
-    load_rows4(p, x, y, z);
-  }
-  RHEO_LUBRICATION_INLINE static void rows_of(Double4 x, Double4 y, Double4 z, Double4 &a, Double4 &b,
-                                              Double4 &c) {
-    rows_of4(x, y, z, a, b, c);
-  }
-  RHEO_LUBRICATION_INLINE static void spread_over_rows(Double4 v, Double4 &a, Double4 &b, Double4 &c) {
-    spread_over_rows4(v, a, b, c);
-  }
-};
-}  // namespace
 
 // Four atoms at a time (AVX2).
 template <bool measure_displacement>
@@ -1254,57 +1256,6 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
 #endif
 
 #if defined(RHEO_LUBRICATION_LANES8)
-namespace {
-// Eight consecutive atoms' triples (24 doubles, three registers) as x, y and z lanes, and
-// back: two two-register permutations (vpermt2pd) per vector.
-#define RHEO_SHUFFLE8(a, b, ...) __builtin_shuffle(a, b, Index8{__VA_ARGS__})
-RHEO_LUBRICATION_INLINE void load_rows8(const double *p, Double8 &x, Double8 &y, Double8 &z) {
-  Double8 a, b, c;    // x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
-  std::memcpy(&a, p, sizeof a);
-  std::memcpy(&b, p + 8, sizeof b);
-  std::memcpy(&c, p + 16, sizeof c);
-  x = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 0, 3, 6, 9, 12, 15, 0, 0), c, 0, 1, 2, 3, 4, 5, 10, 13);
-  y = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 1, 4, 7, 10, 13, 0, 0, 0), c, 0, 1, 2, 3, 4, 8, 11, 14);
-  z = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 2, 5, 8, 11, 14, 0, 0, 0), c, 0, 1, 2, 3, 4, 9, 12, 15);
-}
-RHEO_LUBRICATION_INLINE void rows_of8(Double8 x, Double8 y, Double8 z, Double8 &a, Double8 &b,
-                                      Double8 &c) {
-  a = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 8, 0, 1, 9, 0, 2, 10), z, 0, 1, 8, 3, 4, 9, 6, 7);
-  b = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 0, 3, 11, 0, 4, 12, 0, 5), z, 10, 1, 2, 11, 4, 5, 12, 7);
-  c = RHEO_SHUFFLE8(RHEO_SHUFFLE8(x, y, 13, 0, 6, 14, 0, 7, 15, 0), z, 0, 13, 2, 3, 14, 5, 6, 15);
-}
-// One number per atom spread over the eight atoms' rows (vpermpd).
-RHEO_LUBRICATION_INLINE void spread_over_rows8(Double8 v, Double8 &a, Double8 &b, Double8 &c) {
-  a = __builtin_shuffle(v, Index8{0, 0, 0, 1, 1, 1, 2, 2});
-  b = __builtin_shuffle(v, Index8{2, 3, 3, 3, 4, 4, 4, 5});
-  c = __builtin_shuffle(v, Index8{5, 5, 6, 6, 6, 7, 7, 7});
-}
-#undef RHEO_SHUFFLE8
-RHEO_LUBRICATION_INLINE Double8 load8(const double *p) {
-  Double8 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-RHEO_LUBRICATION_INLINE void store8(double *p, Double8 v) { std::memcpy(p, &v, sizeof v); }
-
-template <> struct AtomRows<Double8> {
-  static constexpr int count = 8;
-  RHEO_LUBRICATION_INLINE static Double8 load(const double *p) { return load8(p); }
-  RHEO_LUBRICATION_INLINE static void store(double *p, Double8 v) { store8(p, v); }
-  RHEO_LUBRICATION_INLINE static Double8 broadcast(double s) { return broadcast8(s); }
-  RHEO_LUBRICATION_INLINE static void load_rows(const double *p, Double8 &x, Double8 &y, Double8 &z) {
-    load_rows8(p, x, y, z);
-  }
-  RHEO_LUBRICATION_INLINE static void rows_of(Double8 x, Double8 y, Double8 z, Double8 &a, Double8 &b,
-                                              Double8 &c) {
-    rows_of8(x, y, z, a, b, c);
-  }
-  RHEO_LUBRICATION_INLINE static void spread_over_rows(Double8 v, Double8 &a, Double8 &b, Double8 &c) {
-    spread_over_rows8(v, a, b, c);
-  }
-};
-}  // namespace
-
 // Atoms [0, 8 m) eight at a time (AVX-512), as drag_avx2; returns 8 m.
 template <bool measure_displacement>
 __attribute__((target("avx512f,avx512dq,avx512vl"))) int

@@ -164,7 +164,7 @@ class PairLubricateBmpoly : public Pair {
   };
   template <class R, bool measure_displacement>
   void drag_atoms(int i0, const DragFlow &flow, double &d2);
-  // drag_atoms for consecutive atoms as whole rows, AtomRows<R>::count at a time (Double4
+  // drag_atoms for consecutive atoms as whole rows, Lanes<R>::count at a time (Double4
   // in drag_avx2, Double8 in drag_avx512); returns the end.
   template <class R, bool measure_displacement> int drag_rows(int i0, const DragFlow &flow, double &d2);
   template <bool measure_displacement> int drag_avx2(int i0, const DragFlow &flow, double &d2);
