@@ -318,7 +318,7 @@ void PairLubricateBmpoly::gather_candidates()
 
   const double *x_flat = rows<const double>(atom->x);
   x_at_gathering_.assign(x_flat, x_flat + 3 * nlocal);
-  radius_at_gathering_.assign(radius, radius + nlocal + atom->nghost);
+  radius_at_gathering_.assign(radius, radius + nlocal);
   std::memcpy(box_at_gathering_, domain->h, sizeof box_at_gathering_);
   // Images are at most ceil(cutghost / box length) boxes away (cutghost is in box
   // fractions for triclinic boxes).
@@ -358,7 +358,7 @@ double PairLubricateBmpoly::max_displacement_sq(const std::vector<double> &posit
 bool PairLubricateBmpoly::owned_radii_unchanged() const
 {
   const int nlocal = atom->nlocal;
-  if (static_cast<int>(radius_at_gathering_.size()) < nlocal) return false;
+  if (static_cast<int>(radius_at_gathering_.size()) != nlocal) return false;
   for (int i = 0; i < nlocal; i++)
     if (atom->radius[i] != radius_at_gathering_[i]) return false;
   return true;
@@ -1281,7 +1281,7 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
   imposed.strain_rate(strain_rate);
 
   if (measure_displacement && (3 * nlocal != static_cast<int>(x_at_close_build_.size()) ||
-                               nlocal > static_cast<int>(radius_at_gathering_.size()))) {
+                               nlocal != static_cast<int>(radius_at_gathering_.size()))) {
     compute_drag<false>();
     return HUGE_VAL;    // atoms changed: gather again
   }

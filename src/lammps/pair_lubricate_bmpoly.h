@@ -95,7 +95,7 @@ class PairLubricateBmpoly : public Pair {
   std::vector<double> type_candidate_sq_, type_close_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
   std::vector<double> x_at_close_build_;    // the same at the close list's build
-  std::vector<double> radius_at_gathering_;    // owned and ghost atoms' radii
+  std::vector<double> radius_at_gathering_;    // owned atoms' radii (ghosts': their owners')
   double box_at_gathering_[6] = {};       // domain->h
   double box_at_close_build_[6] = {};
   double moved_at_close_build_ = 0;
