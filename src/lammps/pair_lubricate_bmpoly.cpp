@@ -475,8 +475,9 @@ template <> struct Lanes<Double4> {
   }
   RHEO_LUBRICATION_INLINE static Double4 broadcast(double v) { return Double4{v, v, v, v}; }
   RHEO_LUBRICATION_INLINE static void store(double *p, Double4 v) { std::memcpy(p, &v, sizeof v); }
-  // The rows (x, y, z) at offsets index(0..3) of base as x, y and z lanes: x and y of two
-  // atoms are one 256-bit register (two 128-bit loads), unpacked into x and y.
+  // The rows (x, y, z) at offsets index(0..3) of base as x, y and z lanes: (x, y) and
+  // (y, z) of two atoms are one 256-bit register each (two 128-bit loads), unpacked into
+  // x, y and z (z so: two loads and a shuffle fewer than four scalar loads).
   template <class I>
   RHEO_LUBRICATION_INLINE static rheo::lubrication::Vec3T<Double4> rows(const double *base, I index);
   // Four vectors transposed, row[lane][k, k + 4) = (a, b, c, d)[lane].
@@ -554,8 +555,9 @@ RHEO_LUBRICATION_INLINE rheo::lubrication::Vec3T<Double4> Lanes<Double4>::rows(c
   const double *p0 = base + index(0), *p1 = base + index(1);
   const double *p2 = base + index(2), *p3 = base + index(3);
   const Double4 a = two_rows(p0, p2), b = two_rows(p1, p3);
+  const Double4 a_yz = two_rows(p0 + 1, p2 + 1), b_yz = two_rows(p1 + 1, p3 + 1);
   return {RHEO_SHUFFLE(a, b, 0, 4, 2, 6), RHEO_SHUFFLE(a, b, 1, 5, 3, 7),
-          Double4{p0[2], p1[2], p2[2], p3[2]}};
+          RHEO_SHUFFLE(a_yz, b_yz, 1, 5, 3, 7)};
 }
 #undef RHEO_SHUFFLE
 #endif
