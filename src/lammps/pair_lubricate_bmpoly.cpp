@@ -248,7 +248,7 @@ void PairLubricateBmpoly::compute(int eflag, int vflag)
   if (drag_on_)
     displacement_sq = reuse ? compute_drag<true>() : compute_drag<false>();
   else if (reuse)
-    displacement_sq = owned_radii_unchanged() ? max_displacement_sq(x_at_close_build_) : HUGE_VAL;
+    displacement_sq = owned_radii_unchanged() ? displacement_bound_sq(x_at_close_build_) : HUGE_VAL;
   if (pair_terms_on_) {
     bool rebuild_close = true;
     const bool valid = reuse && candidates_still_valid(displacement_sq, rebuild_close);
@@ -334,25 +334,27 @@ void PairLubricateBmpoly::gather_candidates()
    true while no pair left out of the candidates can have come within reach:
    pairs outside the neighbour list stay beyond reach until LAMMPS rebuilds it; a listed
    pair left out was beyond reach + inner_skin_, and its distance has changed by at most
-   D_i + D_j <= 2 D + S since (D: largest owned-atom displacement on any rank, which
-   bounds the owner of any ghost; S: largest displacement of a periodic image by the box
-   change). d2: this rank's largest squared displacement since the close list's build
-   (D is at most its root plus moved_at_close_build_); collective on several ranks.
+   D_i + D_j <= 2 D + S since (D: a bound on every owned atom's displacement on any rank,
+   which bounds the owner of any ghost; S: largest displacement of a periodic image by the
+   box change). d2: this rank's bound on the squared displacements since the close list's
+   build (see displacement_bound_sq; D is at most its root plus moved_at_close_build_);
+   collective on several ranks.
 ------------------------------------------------------------------------- */
 
-double PairLubricateBmpoly::max_displacement_sq(const std::vector<double> &positions) const
+double PairLubricateBmpoly::displacement_bound_sq(const std::vector<double> &positions) const
 {
   const int nlocal = atom->nlocal;
   if (3 * nlocal != static_cast<int>(positions.size())) return HUGE_VAL;
   const double *x = rows<const double>(atom->x);
   const double *x0 = positions.data();
-  double d2 = 0;
+  Vec3 largest{0, 0, 0};
   for (int m = 0; m < 3 * nlocal; m += 3) {
     const double dx = x[m] - x0[m], dy = x[m + 1] - x0[m + 1], dz = x[m + 2] - x0[m + 2];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    d2 = r2 > d2 ? r2 : d2;
+    largest.x = dx * dx > largest.x ? dx * dx : largest.x;
+    largest.y = dy * dy > largest.y ? dy * dy : largest.y;
+    largest.z = dz * dz > largest.z ? dz * dz : largest.z;
   }
-  return d2;
+  return largest.x + largest.y + largest.z;
 }
 
 bool PairLubricateBmpoly::owned_radii_unchanged() const
@@ -389,7 +391,7 @@ bool PairLubricateBmpoly::candidates_still_valid(double d2, bool &rebuild_close)
   if (valid && rebuild_close) {
     // The displacement since the gathering, for the bound above until the next build
     // (collective: every rank takes this branch together).
-    double since_gathering = max_displacement_sq(x_at_gathering_);
+    double since_gathering = displacement_bound_sq(x_at_gathering_);
     if (comm->nprocs > 1) {
       double all = 0;
       MPI_Allreduce(&since_gathering, &all, 1, MPI_DOUBLE, MPI_MAX, world);
@@ -513,11 +515,9 @@ template <> struct Lanes<Double4> {
 typedef long long Index4 __attribute__((vector_size(32)));
 #define RHEO_SHUFFLE(a, b, i, j, k, l) __builtin_shuffle(a, b, Index4{i, j, k, l})
 #endif
-RHEO_LUBRICATION_INLINE void load_rows(const double *p, Double4 &x, Double4 &y, Double4 &z) {
-  Double4 a, b, c;    // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
-  std::memcpy(&a, p, sizeof a);
-  std::memcpy(&b, p + 4, sizeof b);
-  std::memcpy(&c, p + 8, sizeof c);
+RHEO_LUBRICATION_INLINE void lanes_of_rows(Double4 a, Double4 b, Double4 c, Double4 &x, Double4 &y,
+                                           Double4 &z) {
+  // a, b, c: x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
   x = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 0, 3, 6, 0), c, 0, 1, 2, 5);
   y = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
   z = RHEO_SHUFFLE(RHEO_SHUFFLE(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
@@ -533,6 +533,15 @@ RHEO_LUBRICATION_INLINE void spread_over_rows(Double4 v, Double4 &a, Double4 &b,
   a = RHEO_SHUFFLE(v, v, 0, 0, 0, 1);
   b = RHEO_SHUFFLE(v, v, 1, 1, 2, 2);
   c = RHEO_SHUFFLE(v, v, 2, 3, 3, 3);
+}
+// The y of each x slot's atom, in that slot, for the rows at p (c: the third, loaded):
+// the rows one double on (y0 z0 x1 y1 | z1 x2 y2 z2), and c one lane on (no load reaches
+// past the four atoms' rows).
+RHEO_LUBRICATION_INLINE void y_at_x_slots(const double *p, Double4 c, Double4 &ya, Double4 &yb,
+                                          Double4 &yc) {
+  std::memcpy(&ya, p + 1, sizeof ya);
+  std::memcpy(&yb, p + 5, sizeof yb);
+  yc = RHEO_SHUFFLE(c, c, 1, 2, 3, 3);
 }
 RHEO_LUBRICATION_INLINE Double4 load4(const double *p) {
   Double4 v;
@@ -647,11 +656,9 @@ template <> struct Lanes<Double8> {
 
 // Eight consecutive atoms' triples (24 doubles, three registers) as x, y and z lanes, and
 // back: two two-register permutations (vpermt2pd) per vector.
-RHEO_LUBRICATION_INLINE void load_rows(const double *p, Double8 &x, Double8 &y, Double8 &z) {
-  Double8 a, b, c;    // x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
-  std::memcpy(&a, p, sizeof a);
-  std::memcpy(&b, p + 8, sizeof b);
-  std::memcpy(&c, p + 16, sizeof c);
+RHEO_LUBRICATION_INLINE void lanes_of_rows(Double8 a, Double8 b, Double8 c, Double8 &x, Double8 &y,
+                                           Double8 &z) {
+  // a, b, c: x0 y0 z0 x1 y1 z1 x2 y2 | z2 x3 y3 z3 x4 y4 z4 x5 | y5 z5 x6 y6 z6 x7 y7 z7
   x = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 0, 3, 6, 9, 12, 15, 0, 0), c, 0, 1, 2, 3, 4, 5, 10, 13);
   y = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 1, 4, 7, 10, 13, 0, 0, 0), c, 0, 1, 2, 3, 4, 8, 11, 14);
   z = RHEO_SHUFFLE8(RHEO_SHUFFLE8(a, b, 2, 5, 8, 11, 14, 0, 0, 0), c, 0, 1, 2, 3, 4, 9, 12, 15);
@@ -667,6 +674,13 @@ RHEO_LUBRICATION_INLINE void spread_over_rows(Double8 v, Double8 &a, Double8 &b,
   a = __builtin_shuffle(v, Index8{0, 0, 0, 1, 1, 1, 2, 2});
   b = __builtin_shuffle(v, Index8{2, 3, 3, 3, 4, 4, 4, 5});
   c = __builtin_shuffle(v, Index8{5, 5, 6, 6, 6, 7, 7, 7});
+}
+// As for four atoms: the rows one double on, and c one lane on.
+RHEO_LUBRICATION_INLINE void y_at_x_slots(const double *p, Double8 c, Double8 &ya, Double8 &yb,
+                                          Double8 &yc) {
+  std::memcpy(&ya, p + 1, sizeof ya);
+  std::memcpy(&yb, p + 9, sizeof yb);
+  yc = __builtin_shuffle(c, Index8{1, 2, 3, 4, 5, 6, 7, 7});
 }
 #undef RHEO_SHUFFLE8
 #endif
@@ -1127,11 +1141,11 @@ void PairLubricateBmpoly::compute_pair_terms(bool rebuild_close)
    and its stresslet -(20/3) pi eta a^3 E_inf in the virial
 ------------------------------------------------------------------------- */
 
-// Drag on L::count consecutive atoms from i0; with measure_displacement, the largest
-// squared displacement since the gathering goes into d2.
+// Drag on L::count consecutive atoms from i0; with measure_displacement, their squared
+// displacements since the close list's build along x, y and z go into the largest ones.
 template <class R, bool measure_displacement>
 RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragFlow &flow,
-                                                            double &d2)
+                                                            Vec3 &largest_sq)
 {
   using L = Lanes<R>;
   using rheo::lubrication::Vec3T;
@@ -1154,16 +1168,16 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
                        RHEO_LANES(omega[a].z - flow.omega_inf.z)};
   const auto drag =
       rheo::lubrication::stokes_drag(RHEO_LANES(radius[a]), lub_.viscosity, v_i - u_inf, w_rel);
-  R r2{};
+  R ex{}, ey{}, ez{};
   if (measure_displacement) {
-    const R ex = RHEO_LANES(x[a].x - x0[a].x), ey = RHEO_LANES(x[a].y - x0[a].y),
-            ez = RHEO_LANES(x[a].z - x0[a].z);
-    r2 = ex * ex + ey * ey + ez * ez;
+    ex = RHEO_LANES(x[a].x - x0[a].x);
+    ey = RHEO_LANES(x[a].y - x0[a].y);
+    ez = RHEO_LANES(x[a].z - x0[a].z);
   }
 #undef RHEO_LANES
-  alignas(32) double out[7][L::count];
-  const R results[7] = {drag.force.x,  drag.force.y,  drag.force.z, drag.torque.x,
-                        drag.torque.y, drag.torque.z, r2};
+  alignas(32) double out[9][L::count];
+  const R results[9] = {drag.force.x,  drag.force.y,  drag.force.z, drag.torque.x, drag.torque.y,
+                        drag.torque.z, ex * ex,       ey * ey,      ez * ez};
   std::memcpy(out, results, sizeof out);
   for (int lane = 0; lane < L::count; lane++) {
     const int i = i0 + lane;
@@ -1174,19 +1188,27 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
     torque[i].y += out[4][lane];
     torque[i].z += out[5][lane];
     if (measure_displacement) {
-      d2 = out[6][lane] > d2 ? out[6][lane] : d2;
-      if (radius[i] != radius_at_gathering_[i]) d2 = HUGE_VAL;
+      largest_sq.x = out[6][lane] > largest_sq.x ? out[6][lane] : largest_sq.x;
+      largest_sq.y = out[7][lane] > largest_sq.y ? out[7][lane] : largest_sq.y;
+      largest_sq.z = out[8][lane] > largest_sq.z ? out[8][lane] : largest_sq.z;
+      if (radius[i] != radius_at_gathering_[i]) largest_sq.x = HUGE_VAL;
     }
   }
 }
 
 #if defined(RHEO_LUBRICATION_LANES)
 // Atoms [i0, i0 + n m), n = Lanes<R>::count at a time (no FMA: the double loop's numbers,
-// operation for operation); returns the end. Only u_inf needs x, y and z apart
-// (positions transposed in, u_inf back to rows): the drag itself is a coefficient per
-// atom times (v - u_inf) and (omega - omega_inf), done on whole rows.
-template <class R, bool measure_displacement>
-RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlow &flow, double &d2)
+// operation for operation); returns the end. The drag is a coefficient per atom times
+// (v - u_inf) and (omega - omega_inf), done on whole rows (x0 y0 z0 x1 | ...). Only u_inf
+// needs x, y and z apart: positions transposed in and u_inf back to rows, or with
+// xy_shear (Gamma_xy the only nonzero entry, as under the seed's fix deform) none of that,
+// u_inf_x = u_lo,x + Gamma_xy (y - y_lo) being read off the rows shifted by one double.
+// (The double loop's u_inf_x adds Gamma_xx dx = Gamma_xz dz = +-0 to Gamma_xy dy, u_inf_y
+// and u_inf_z only such zeros: the same numbers.) The displacements are per slot of the
+// rows as well: largest_sq takes, per axis, the largest over the slots holding it.
+template <class R, bool measure_displacement, bool xy_shear>
+RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlow &flow,
+                                                           Vec3 &largest_sq)
 {
   using L = Lanes<R>;
   constexpr int n = L::count;
@@ -1206,19 +1228,32 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
   R w_a, w_b, w_c;    // omega_inf over the rows of n atoms
   rows_of(L::broadcast(flow.omega_inf.x), L::broadcast(flow.omega_inf.y),
           L::broadcast(flow.omega_inf.z), w_a, w_b, w_c);
-  R r2_max{};
+  R u_lo_a, u_lo_b, u_lo_c, g_a, g_b, g_c;    // xy_shear: u_lo, and Gamma_xy in the x slots
+  rows_of(u_x, u_y, u_z, u_lo_a, u_lo_b, u_lo_c);
+  rows_of(g01, R{}, R{}, g_a, g_b, g_c);
+  R largest_a{}, largest_b{}, largest_c{};    // per slot of the rows
   decltype(R{} != R{}) radius_changed{};
   // (Read once: for the compiler, the stores below could change them.)
   const int nlocal = atom->nlocal;
   const double viscosity = lub_.viscosity;
   int i = i0;
   for (; i + n - 1 < nlocal; i += n) {
-    R px, py, pz;
-    load_rows(x + 3 * i, px, py, pz);
-    const R dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
+    const double *xi = x + 3 * i;
+    const R pa = L::load(xi), pb = L::load(xi + n), pc = L::load(xi + 2 * n);
     R ua, ub, uc;    // u_inf
-    rows_of(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
-            ua, ub, uc);
+    if (xy_shear) {
+      R ya, yb, yc;
+      y_at_x_slots(xi, pc, ya, yb, yc);
+      ua = u_lo_a + g_a * (ya - lo_y);
+      ub = u_lo_b + g_b * (yb - lo_y);
+      uc = u_lo_c + g_c * (yc - lo_y);
+    } else {
+      R px, py, pz;
+      lanes_of_rows(pa, pb, pc, px, py, pz);
+      const R dx = px - lo_x, dy = py - lo_y, dz = pz - lo_z;
+      rows_of(u_x + (g00 * dx + g01 * dy + g02 * dz), u_y + (g11 * dy + g12 * dz), u_z + g22 * dz,
+              ua, ub, uc);
+    }
     const R a = L::load(radius + i);
     const auto drag = rheo::lubrication::stokes_drag_coefficients(a, viscosity);
     R ta, tb, tc, ra, rb, rc;
@@ -1233,17 +1268,24 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
     L::store(ti + n, L::load(ti + n) + rb * (L::load(wi + n) - w_b));
     L::store(ti + 2 * n, L::load(ti + 2 * n) + rc * (L::load(wi + 2 * n) - w_c));
     if (measure_displacement) {
-      R qx, qy, qz;
-      load_rows(x0 + 3 * i, qx, qy, qz);
-      const R ex = px - qx, ey = py - qy, ez = pz - qz;
-      const R r2 = ex * ex + ey * ey + ez * ez;
-      r2_max = r2 > r2_max ? r2 : r2_max;
+      const double *x0i = x0 + 3 * i;
+      const R ea = pa - L::load(x0i), eb = pb - L::load(x0i + n), ec = pc - L::load(x0i + 2 * n);
+      largest_a = ea * ea > largest_a ? ea * ea : largest_a;
+      largest_b = eb * eb > largest_b ? eb * eb : largest_b;
+      largest_c = ec * ec > largest_c ? ec * ec : largest_c;
       radius_changed |= a != L::load(r0 + i);
     }
   }
   if (measure_displacement) {
-    for (int lane = 0; lane < n; lane++) d2 = r2_max[lane] > d2 ? r2_max[lane] : d2;
-    for (int lane = 0; lane < n; lane++) d2 = radius_changed[lane] ? HUGE_VAL : d2;
+    double *axes[3] = {&largest_sq.x, &largest_sq.y, &largest_sq.z};
+    const R slots[3] = {largest_a, largest_b, largest_c};
+    for (int row = 0; row < 3; row++)
+      for (int lane = 0; lane < n; lane++) {
+        double &d = *axes[(row * n + lane) % 3];
+        d = slots[row][lane] > d ? slots[row][lane] : d;
+      }
+    for (int lane = 0; lane < n; lane++)
+      if (radius_changed[lane]) largest_sq.x = HUGE_VAL;
   }
   return i;
 }
@@ -1251,9 +1293,10 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
 // Four atoms at a time (AVX2).
 template <bool measure_displacement>
 __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const DragFlow &flow,
-                                                                   double &d2)
+                                                                   Vec3 &largest_sq)
 {
-  return drag_rows<Double4, measure_displacement>(i0, flow, d2);
+  return flow.xy_shear ? drag_rows<Double4, measure_displacement, true>(i0, flow, largest_sq)
+                       : drag_rows<Double4, measure_displacement, false>(i0, flow, largest_sq);
 }
 #endif
 
@@ -1261,9 +1304,10 @@ __attribute__((target("avx2"))) int PairLubricateBmpoly::drag_avx2(int i0, const
 // Atoms [0, 8 m) eight at a time (AVX-512), as drag_avx2; returns 8 m.
 template <bool measure_displacement>
 __attribute__((target("avx512f,avx512dq,avx512vl"))) int
-PairLubricateBmpoly::drag_avx512(const DragFlow &flow, double &d2)
+PairLubricateBmpoly::drag_avx512(const DragFlow &flow, Vec3 &largest_sq)
 {
-  return drag_rows<Double8, measure_displacement>(0, flow, d2);
+  return flow.xy_shear ? drag_rows<Double8, measure_displacement, true>(0, flow, largest_sq)
+                       : drag_rows<Double8, measure_displacement, false>(0, flow, largest_sq);
 }
 #endif
 
@@ -1279,6 +1323,8 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
   flow.lo = imposed.origin;
   flow.u_lo = imposed.origin_velocity;
   flow.omega_inf = imposed.angular_velocity();
+  const auto &g = flow.gradient;
+  flow.xy_shear = g[0][0] == 0 && g[0][2] == 0 && g[1][1] == 0 && g[1][2] == 0 && g[2][2] == 0;
   double strain_rate[6];
   imposed.strain_rate(strain_rate);
 
@@ -1287,15 +1333,15 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
     compute_drag<false>();
     return HUGE_VAL;    // atoms changed: gather again
   }
-  double d2 = 0;
+  Vec3 largest_sq{0, 0, 0};
   int i = 0;
 #if defined(RHEO_LUBRICATION_LANES)
 #if defined(RHEO_LUBRICATION_LANES8)
-  if (use_avx512_) i = drag_avx512<measure_displacement>(flow, d2);
+  if (use_avx512_) i = drag_avx512<measure_displacement>(flow, largest_sq);
 #endif
-  if (use_avx2_) i = drag_avx2<measure_displacement>(i, flow, d2);
+  if (use_avx2_) i = drag_avx2<measure_displacement>(i, flow, largest_sq);
 #endif
-  for (; i < nlocal; i++) drag_atoms<double, measure_displacement>(i, flow, d2);
+  for (; i < nlocal; i++) drag_atoms<double, measure_displacement>(i, flow, largest_sq);
 
   if (vflag_either) {
     const double *radius = atom->radius;
@@ -1307,5 +1353,5 @@ template <bool measure_displacement> double PairLubricateBmpoly::compute_drag()
         for (int k = 0; k < 6; k++) vatom[i][k] += s * strain_rate[k];
     }
   }
-  return d2;
+  return largest_sq.x + largest_sq.y + largest_sq.z;
 }

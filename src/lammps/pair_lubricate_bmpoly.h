@@ -60,8 +60,9 @@ class PairLubricateBmpoly : public Pair {
   // Candidate pairs: the listed pairs within reach + inner_skin_ (per type pair:
   // type_candidate_sq_) when they were gathered. Valid until LAMMPS rebuilds its lists or
   // atoms move enough that a pair left out could come within reach: each step checks
-  // that 2 D + S < inner_skin_, D the largest displacement of an owned atom since the
-  // gathering (over all ranks), S a bound on how far periodic images moved with the box.
+  // that 2 D + S < inner_skin_, D a bound on the displacements of owned atoms since the
+  // gathering (over all ranks: see displacement_bound_sq), S a bound on how far periodic
+  // images moved with the box.
   // Most listed pairs (skin 0.3 against h_cut 0.05 in the seed) are then never looked at.
   // With newton off, a pair between an atom and the image of another atom owned by the
   // same rank is kept once, from the atom of smaller ID, and j's loads go to the owner
@@ -87,8 +88,8 @@ class PairLubricateBmpoly : public Pair {
   // Built again when 2 D' + S' reaches close_margin_ (D', S' as D, S above, since the
   // build), i.e. every ~150 steps instead of filtering the candidates every step;
   // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
-  // D <= D' + moved_at_close_build_ (the largest displacement since the gathering when the
-  // list was built), so the displacement measured each step is D' only. nclose_ includes
+  // D <= D' + moved_at_close_build_ (the bound on the displacements since the gathering
+  // when the list was built), so the displacement measured each step is D' only. nclose_ includes
   // the padding to whole vector groups (type pair `padding`, see build_close_list).
   std::vector<Candidate> close_;
   int nclose_ = 0;
@@ -106,12 +107,15 @@ class PairLubricateBmpoly : public Pair {
   std::unordered_map<tagint, int> owned_index_;    // scratch of gather_candidates
 
   void gather_candidates();
-  // d2: this rank's largest squared displacement since the close list's build; sets
-  // rebuild_close (collective, the same on every rank).
+  // d2: this rank's bound on the squared displacements since the close list's build;
+  // sets rebuild_close (collective, the same on every rank).
   bool candidates_still_valid(double d2, bool &rebuild_close);
   double image_shift(const double *box_then) const;
-  // Of owned atoms since positions x0 (3 per atom) were taken.
-  double max_displacement_sq(const std::vector<double> &x0) const;
+  // Bound on the squared displacement of every owned atom since positions x0 (3 per atom)
+  // were taken: the sum over x, y and z of the largest squared displacement along each.
+  // (>= each atom's, and <= 3 times the largest; in shear the flow direction's dominates.
+  // The drag loops take it per slot of whole rows, without transposing them.)
+  double displacement_bound_sq(const std::vector<double> &x0) const;
   // Owned atoms' radii as at the gathering (the drag loops check this themselves).
   bool owned_radii_unchanged() const;
   void allocate();
@@ -154,21 +158,26 @@ class PairLubricateBmpoly : public Pair {
   void own_radii_pair_loads(const Candidate &c);
   bool use_avx2_ = false;    // the CPU has AVX2 and FMA (set at init)
   bool use_avx512_ = false;    // and AVX-512 F, DQ, VL
-  // Adds the drag; returns the largest squared displacement of an owned atom since the
-  // close list's build when asked to measure it (one loop over the atoms), or HUGE_VAL if
-  // an owned atom's radius is not the one at the gathering.
+  // Adds the drag; returns displacement_bound_sq(x_at_close_build_) when asked to measure
+  // it (one loop over the atoms), or HUGE_VAL if an owned atom's radius is not the one at
+  // the gathering.
   template <bool measure_displacement> double compute_drag();
   struct DragFlow {    // the imposed flow of this step
     double gradient[3][3];
     rheo::lubrication::Vec3 lo, u_lo, omega_inf;
+    bool xy_shear;    // Gamma_xy is the gradient's only nonzero entry (or there is none)
   };
+  // largest_sq: per axis, the largest squared displacement since the close list's build.
   template <class R, bool measure_displacement>
-  void drag_atoms(int i0, const DragFlow &flow, double &d2);
+  void drag_atoms(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
   // drag_atoms for consecutive atoms as whole rows, Lanes<R>::count at a time (Double4
   // in drag_avx2, Double8 in drag_avx512); returns the end.
-  template <class R, bool measure_displacement> int drag_rows(int i0, const DragFlow &flow, double &d2);
-  template <bool measure_displacement> int drag_avx2(int i0, const DragFlow &flow, double &d2);
-  template <bool measure_displacement> int drag_avx512(const DragFlow &flow, double &d2);
+  template <class R, bool measure_displacement, bool xy_shear>
+  int drag_rows(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
+  template <bool measure_displacement>
+  int drag_avx2(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
+  template <bool measure_displacement>
+  int drag_avx512(const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
 };
 
 }    // namespace LAMMPS_NS

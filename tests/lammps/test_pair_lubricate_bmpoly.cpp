@@ -261,12 +261,18 @@ TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX2 loop (four close pairs at a time) does the double loop's operations in the
   // same order: bit for bit the same loads, with the granular contacts on too. Steps
   // with and without the virial: run 0, whose thermo output asks for the pressure, and
-  // 20 steps with none asked for.
+  // 20 steps with none asked for; then 20 steps in a box under xy shear (the drag loop's
+  // u_inf read off the rows) and under a general deformation (positions transposed).
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
     GTEST_SKIP() << "no AVX2 and FMA on this CPU";
   const std::vector<std::string> no_virial = {"thermo_style custom step", "thermo 0", "run 20"};
+  const std::vector<std::string> sheared = {"thermo_style custom step", "thermo 0",
+                                            "fix 2 all deform 1 xy erate 0.05 remap v", "run 20"};
+  const std::vector<std::string> deformed = {
+      "thermo_style custom step", "thermo 0",
+      "fix 2 all deform 1 x erate 0.01 xz erate 0.02 yz erate 0.03 remap v", "run 20"};
   for (const auto& lines : {kLubricationOnly, kGranularFirst})
-    for (const auto& run : {std::vector<std::string>{"run 0"}, no_virial}) {
+    for (const auto& run : {std::vector<std::string>{"run 0"}, no_virial, sheared, deformed}) {
       const Loads lanes = packing_loads("off", lines, run);
       setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
       const Loads scalar = packing_loads("off", lines, run);
