@@ -917,7 +917,13 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::close_pairs_in_blocks(int c0, i
   // a short loop of independent chains, so the CPU overlaps several groups' chains (one
   // pass of both was too long for that: the log's wait showed).
   constexpr int block = 64 / lanes;
-  CloseStage<R> stage[block];
+  // Not value-initialized: each stage is written before it is read, and zeroing them
+  // (their resistances default to zero) took ~170 stores per call, ~4 % of the loop's time.
+  union UninitializedStages {
+    CloseStage<R> at[block];
+    UninitializedStages() {}
+  } stages;
+  CloseStage<R> *stage = stages.at;
   enum : unsigned char { out_of_reach, one_type_pair, mixed };
   unsigned char staged[block];
   const int ngroups = (nclose - c0) / lanes;
