@@ -89,8 +89,9 @@ class PairLubricateBmpoly : public Pair {
   // build), i.e. every ~150 steps instead of filtering the candidates every step;
   // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
   // D <= D' + moved_at_close_build_ (the bound on the displacements since the gathering
-  // when the list was built), so the displacement measured each step is D' only. nclose_ includes
-  // the padding to whole vector groups (type pair `padding`, see build_close_list).
+  // when the list was built), so the displacement measured each step is D' only.
+  // nclose_ includes the padding to whole vector groups (type pair `padding`, see
+  // build_close_list).
   std::vector<Candidate> close_;
   int nclose_ = 0;
   std::vector<double> type_candidate_sq_, type_close_sq_;
