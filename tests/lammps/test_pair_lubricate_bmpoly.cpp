@@ -257,22 +257,24 @@ TEST(PairLubricateBmpoly, RadiiChangedDuringARunAreUsed) {
   }
 }
 
+// Runs for the lanes-against-double tests: run 0, whose thermo output asks for the
+// pressure; 20 steps with no virial asked for; 20 steps under xy shear (the drag loop's
+// u_inf read off the rows) and under a general deformation (positions transposed).
+const std::vector<std::vector<std::string>> kLaneTestRuns = {
+    {"run 0"},
+    {"thermo_style custom step", "thermo 0", "run 20"},
+    {"thermo_style custom step", "thermo 0", "fix 2 all deform 1 xy erate 0.05 remap v", "run 20"},
+    {"thermo_style custom step", "thermo 0",
+     "fix 2 all deform 1 x erate 0.01 xz erate 0.02 yz erate 0.03 remap v", "run 20"}};
+
 TEST(PairLubricateBmpoly, FourPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX2 loop (four close pairs at a time) does the double loop's operations in the
-  // same order: bit for bit the same loads, with the granular contacts on too. Steps
-  // with and without the virial: run 0, whose thermo output asks for the pressure, and
-  // 20 steps with none asked for; then 20 steps in a box under xy shear (the drag loop's
-  // u_inf read off the rows) and under a general deformation (positions transposed).
+  // same order: bit for bit the same loads, with the granular contacts on too, in each
+  // of kLaneTestRuns.
   if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
     GTEST_SKIP() << "no AVX2 and FMA on this CPU";
-  const std::vector<std::string> no_virial = {"thermo_style custom step", "thermo 0", "run 20"};
-  const std::vector<std::string> sheared = {"thermo_style custom step", "thermo 0",
-                                            "fix 2 all deform 1 xy erate 0.05 remap v", "run 20"};
-  const std::vector<std::string> deformed = {
-      "thermo_style custom step", "thermo 0",
-      "fix 2 all deform 1 x erate 0.01 xz erate 0.02 yz erate 0.03 remap v", "run 20"};
   for (const auto& lines : {kLubricationOnly, kGranularFirst})
-    for (const auto& run : {std::vector<std::string>{"run 0"}, no_virial, sheared, deformed}) {
+    for (const auto& run : kLaneTestRuns) {
       const Loads lanes = packing_loads("off", lines, run);
       setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
       const Loads scalar = packing_loads("off", lines, run);
@@ -335,24 +337,25 @@ TEST(PairLubricateBmpoly, ContactStatisticsCountEachTouchingPairOnce) {
 TEST(PairLubricateBmpoly, EightPairLanesGiveTheDoubleLoopsNumbers) {
   // The AVX-512 loop (eight close pairs at a time, then four, then one) does the double
   // loop's operations in the same order, without FMA contraction: bit for bit the same
-  // loads as the double loop and as the AVX2 loop.
+  // loads as the double loop and as the AVX2 loop, in each of kLaneTestRuns.
   if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") ||
       !__builtin_cpu_supports("avx512vl"))
     GTEST_SKIP() << "no AVX-512 F/DQ/VL on this CPU";
   if (getenv("RHEO_BMPOLY_NO_AVX512") || getenv("RHEO_BMPOLY_NO_AVX2"))
     GTEST_SKIP() << "vector paths switched off by the environment";
-  for (const auto& lines : {kLubricationOnly, kGranularFirst}) {
-    const Loads lanes8 = packing_loads("off", lines);
-    setenv("RHEO_BMPOLY_NO_AVX512", "1", 1);
-    const Loads lanes4 = packing_loads("off", lines);
-    setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
-    const Loads scalar = packing_loads("off", lines);
-    unsetenv("RHEO_BMPOLY_NO_AVX2");
-    unsetenv("RHEO_BMPOLY_NO_AVX512");
-    ASSERT_GT(max_abs(lanes8), 1e-4);
-    EXPECT_EQ(max_difference(lanes8, scalar), 0.0);
-    EXPECT_EQ(max_difference(lanes8, lanes4), 0.0);
-  }
+  for (const auto& lines : {kLubricationOnly, kGranularFirst})
+    for (const auto& run : kLaneTestRuns) {
+      const Loads lanes8 = packing_loads("off", lines, run);
+      setenv("RHEO_BMPOLY_NO_AVX512", "1", 1);
+      const Loads lanes4 = packing_loads("off", lines, run);
+      setenv("RHEO_BMPOLY_NO_AVX2", "1", 1);
+      const Loads scalar = packing_loads("off", lines, run);
+      unsetenv("RHEO_BMPOLY_NO_AVX2");
+      unsetenv("RHEO_BMPOLY_NO_AVX512");
+      ASSERT_GT(max_abs(lanes8), 1e-4);
+      EXPECT_EQ(max_difference(lanes8, scalar), 0.0) << run.back();
+      EXPECT_EQ(max_difference(lanes8, lanes4), 0.0) << run.back();
+    }
 }
 
 TEST(PairLubricateBmpoly, DiluteStressIsEinsteinStressletSum) {
