@@ -18,6 +18,7 @@
 #include "neighbor.h"
 
 using namespace LAMMPS_NS;
+using rheo::lubrication::larger;
 using rheo::lubrication::Vec3;
 
 namespace {
@@ -350,9 +351,7 @@ double PairLubricateBmpoly::displacement_bound_sq(const std::vector<double> &pos
   Vec3 largest{0, 0, 0};
   for (int m = 0; m < 3 * nlocal; m += 3) {
     const double dx = x[m] - x0[m], dy = x[m + 1] - x0[m + 1], dz = x[m + 2] - x0[m + 2];
-    largest.x = dx * dx > largest.x ? dx * dx : largest.x;
-    largest.y = dy * dy > largest.y ? dy * dy : largest.y;
-    largest.z = dz * dz > largest.z ? dz * dz : largest.z;
+    largest = {larger(dx * dx, largest.x), larger(dy * dy, largest.y), larger(dz * dz, largest.z)};
   }
   return largest.x + largest.y + largest.z;
 }
@@ -1194,9 +1193,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpoly::drag_atoms(int i0, const DragF
     torque[i].y += out[4][lane];
     torque[i].z += out[5][lane];
     if (measure_displacement) {
-      largest_sq.x = out[6][lane] > largest_sq.x ? out[6][lane] : largest_sq.x;
-      largest_sq.y = out[7][lane] > largest_sq.y ? out[7][lane] : largest_sq.y;
-      largest_sq.z = out[8][lane] > largest_sq.z ? out[8][lane] : largest_sq.z;
+      largest_sq = {larger(out[6][lane], largest_sq.x), larger(out[7][lane], largest_sq.y),
+                    larger(out[8][lane], largest_sq.z)};
       if (radius[i] != radius_at_gathering_[i]) largest_sq.x = HUGE_VAL;
     }
   }
@@ -1288,7 +1286,7 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpoly::drag_rows(int i0, const DragFlo
     for (int row = 0; row < 3; row++)
       for (int lane = 0; lane < n; lane++) {
         double &d = *axes[(row * n + lane) % 3];
-        d = slots[row][lane] > d ? slots[row][lane] : d;
+        d = larger(slots[row][lane], d);
       }
     for (int lane = 0; lane < n; lane++)
       if (radius_changed[lane]) largest_sq.x = HUGE_VAL;
