@@ -79,6 +79,7 @@ TEST(ArrayJob, ScriptHasTheDirectivesAndTheTaskCommand) {
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
   EXPECT_NE(s.find("#SBATCH --array=0-3%2\n"), std::string::npos) << s;
   EXPECT_NE(s.find("#SBATCH --ntasks=2\n"), std::string::npos);
+  EXPECT_NE(s.find("#SBATCH --signal=B:TERM@60\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --time=01:30:00\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --partition=short\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --output=/scratch/u/logs/slurm-%A_%a.out\n"), std::string::npos);

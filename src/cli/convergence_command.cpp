@@ -22,6 +22,7 @@
 #include "analysis/convergence_report.h"
 #include "analysis/gnuplot_figure.h"
 #include "cli/commands.h"
+#include "cli/stop_report.h"
 #include "run/campaign_runner.h"
 #include "run/worker_process.h"
 #include "spec/auto_timestep.h"
@@ -153,7 +154,7 @@ int convergence_command(const ConvergenceArgs& args) {
     options.show_progress = !args.quiet;
     const auto summary = run_campaign(rung_spec, j.dump(2), options);
     failed += summary.failed;
-    if (summary.interrupted) return 130;
+    if (summary.stop_signal != 0) return report_stop(summary);
   }
 
   for (auto& rung : rungs) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/stop_report.h"
 #include "run/campaign_runner.h"
 #include "run/worker_process.h"
 #include "spec/campaign_spec.h"
@@ -106,12 +107,13 @@ int run_command(const RunArgs& args) {
     const auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
     return seconds(usage.ru_utime) + seconds(usage.ru_stime);
   };
-  fmt::print("campaign '{}': {} done now, {} failed, {} already done; database {}; CPU "
-             "orchestrator {:.3f} s, workers {:.2f} s\n",
-             spec.name, summary.done, summary.failed, summary.already_done, args.db_path,
+  fmt::print("campaign '{}': {} done now, {} failed, {} interrupted, {} already done; "
+             "database {}; CPU orchestrator {:.3f} s, workers {:.2f} s\n",
+             spec.name, summary.done, summary.failed, summary.interrupted, summary.already_done,
+             args.db_path,
              cpu_seconds(RUSAGE_SELF), cpu_seconds(RUSAGE_CHILDREN));
-  if (summary.interrupted) return 130;
-  return summary.failed > 0 ? 1 : 0;
+  if (summary.stop_signal != 0) return report_stop(summary);
+  return summary.failed + summary.interrupted > 0 ? 1 : 0;
 }
 
 }  // namespace rheo::cli

@@ -8,6 +8,8 @@
 // relative standard error of eta_r meets the target or max_strain is reached (stop.json).
 // docs/numerics.md explains both. A killed point retried from its restart file runs
 // in.resume instead of both stages, and continues the same chunks (docs/scaling.md).
+// SIGTERM, SIGINT or SIGHUP ends the shear run at its next thermo row, where the worker
+// writes restart.<step> and exits with kWorkerInterrupted (docs/scaling.md).
 #include <fmt/format.h>
 #include <mpi.h>
 #include <unistd.h>
@@ -25,10 +27,12 @@
 #include "analysis/rheology_quantities.h"
 #include "cli/commands.h"
 #include "lammps/lammps_session.h"
+#include "lammps/stop_request.h"
 #include "run/chunk_stopping.h"
 #include "run/log_parser.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
+#include "run/worker_exit_status.h"
 #include "spec/lammps_mapping.h"
 #include "spec/parameter_keys.h"
 
@@ -92,7 +96,29 @@ int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_C
                    overlap, steps, kMaxCreationOverlap, point.phi);
     std::fflush(stdout);
   }
-  return ok ? 0 : 3;
+  return ok ? 0 : kWorkerCreationFailed;
+}
+
+// The stop signal received by any rank, 0 if none (every rank gets the same answer).
+int any_rank_stop_signal(MPI_Comm comm) {
+  int local = local_stop_signal(), any = 0;
+  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, comm);
+  return any;
+}
+
+// A stop signal ended the shear run: its state goes to restart.<step>, which a rerun of
+// the point continues from (the log has its thermo row at that step, so the runner counts
+// the file as complete).
+int interrupted(LammpsInstance& lmp, int rank, int signal) {
+  const long long step = lmp.current_step();
+  lmp.command("write_restart restart." + std::to_string(step));
+  lmp.flush_log();
+  if (rank == 0) {
+    std::printf("interrupted by signal %d at step %lld: restart.%lld written\n", signal, step,
+                step);
+    std::fflush(stdout);
+  }
+  return kWorkerInterrupted;
 }
 
 // input: in.run, or in.resume for a point continued from its restart file; either way the
@@ -100,8 +126,13 @@ int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_C
 // joined with run.log, as the runner will store it.
 int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
                 int rank, const char* input) {
+  if (const int signal = any_rank_stop_signal(comm)) {  // arrived during the creation
+    if (rank == 0) std::printf("interrupted by signal %d before the shear run\n", signal);
+    return kWorkerInterrupted;
+  }
   LammpsInstance lmp("run.log", comm);
-  lmp.file(input);
+  lmp.file_stopping_on_signal(input, s.thermo_every);
+  if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
   if (!(point.target_error > 0)) return 0;
   const bool resumed = std::strcmp(input, "in.resume") == 0;
 
@@ -139,12 +170,14 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     MPI_Bcast(&decision, 1, MPI_INT, 0, comm);
     MPI_Bcast(&next_strain, 1, MPI_DOUBLE, 0, comm);
     if (decision) break;
+    if (const int signal = any_rank_stop_signal(comm)) return interrupted(lmp, rank, signal);
     const long long steps = std::max(1LL, std::llround(next_strain / strain_per_step));
     // `pre yes` (the default): fix deform derives its tilt schedule and box rate at setup
     // from this run's first and last step. With `pre no` a chunk kept the schedule of the
     // run before: the tilt jumped back to that run's start and swept it again over this
     // chunk's length (seen with xy in the thermo output).
     lmp.command(fmt::format("run {} post no", steps));
+    if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
     ++chunks;
   }
   if (rank == 0)
@@ -179,6 +212,7 @@ int worker_main(int argc, char** argv) {
     // A killed point continued from its newest restart file (docs/scaling.md), with the
     // rest of its chunks when it runs to a target error.
     const DimensionlessPoint point = read_point("point.json");
+    install_stop_handlers();  // after MPI_Init, which may install handlers of its own
     status = shear_stage(point, map_to_lammps(point), MPI_COMM_WORLD, rank, "in.resume");
   } else if (access("in.resume", R_OK) == 0) {
     run_lammps_stages({{"in.resume", "run.log"}}, MPI_COMM_WORLD);
@@ -188,6 +222,7 @@ int worker_main(int argc, char** argv) {
   } else {
     const DimensionlessPoint point = read_point("point.json");
     const LammpsSettings settings = map_to_lammps(point);
+    install_stop_handlers();
     status = create_stage(point, settings, MPI_COMM_WORLD, rank);
     if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank, "in.run");
   }

@@ -1,9 +1,14 @@
 #include "lammps/lammps_session.h"
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include "input.h"
 #include "lammps.h"
+#include "lammps/fix_stop_on_signal.h"
+#include "modify.h"
 #include "lammps/register_styles.h"
 #include "library.h"
 #include "update.h"
@@ -28,6 +33,38 @@ void LammpsInstance::file(const std::string& input_file) {
 
 void LammpsInstance::command(const std::string& line) {
   static_cast<LAMMPS_NS::LAMMPS*>(lmp_)->input->one(line);
+}
+
+namespace {
+constexpr const char* kStopFixId = "rheo_stop";
+
+bool is_run_command(const std::string& line) {
+  const auto first = line.find_first_not_of(" \t");
+  return first != std::string::npos && line.compare(first, 4, "run ") == 0;
+}
+}  // namespace
+
+void LammpsInstance::file_stopping_on_signal(const std::string& input_file,
+                                             long long check_every) {
+  std::ifstream in(input_file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::size_t run = lines.size();
+  while (run > 0 && !is_run_command(lines[run - 1])) --run;
+  if (run == 0) throw std::runtime_error(input_file + " has no run command");
+  std::ostringstream head;
+  for (std::size_t k = 0; k + 1 < run; ++k) head << lines[k] << "\n";
+  lammps_commands_string(lmp_, head.str().c_str());
+  command(std::string("fix ") + kStopFixId + " all rheo/stop_on_signal " +
+          std::to_string(check_every));
+  for (std::size_t k = run - 1; k < lines.size(); ++k) command(lines[k]);
+}
+
+int LammpsInstance::stopped_by_signal() const {
+  auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+  const int index = lmp->modify->find_fix(kStopFixId);
+  if (index < 0) return 0;
+  return static_cast<LAMMPS_NS::FixStopOnSignal*>(lmp->modify->fix[index])->stop_signal();
 }
 
 double LammpsInstance::compute_scalar(const std::string& id) {

@@ -26,6 +26,12 @@ class LammpsInstance {
 
   void file(const std::string& input_file);  // like -in
   void command(const std::string& line);      // one command, e.g. "run 1000 pre no post no"
+  // Runs input_file like file(), with `fix rheo_stop all rheo/stop_on_signal check_every`
+  // added before its last `run` command, so that a stop signal ends that run and any later
+  // one at a step that is a multiple of check_every (docs/scaling.md).
+  void file_stopping_on_signal(const std::string& input_file, long long check_every);
+  // The signal that ended a run of this instance early (file_stopping_on_signal), 0 if none.
+  int stopped_by_signal() const;
   // Global scalar of a compute, evaluated now (call after a run that used it).
   double compute_scalar(const std::string& id);
   long long current_step() const;

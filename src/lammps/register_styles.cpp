@@ -2,7 +2,9 @@
 
 #include "force.h"
 #include "lammps.h"
+#include "lammps/fix_stop_on_signal.h"
 #include "lammps/pair_lubricate_bmpoly.h"
+#include "modify.h"
 
 namespace rheo {
 
@@ -10,6 +12,7 @@ namespace rheo {
 // into our binary is added the way LAMMPS adds its own at construction.
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
   (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::PairLubricateBmpoly::creator;
+  (*lmp->modify->fix_map)["rheo/stop_on_signal"] = &LAMMPS_NS::FixStopOnSignal::creator;
 }
 
 }  // namespace rheo

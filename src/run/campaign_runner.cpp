@@ -17,6 +17,7 @@
 #include "run/progress_reader.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
+#include "run/worker_exit_status.h"
 #include "run/worker_process.h"
 #include "run/worker_wakeup.h"
 #include "scale/snapshot_publisher.h"
@@ -182,6 +183,16 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         ++summary.failed;
         outcome = "FAILED: " + reason;
       }
+    } else if (exit.exited_normally && exit.exit_code == kWorkerInterrupted) {
+      // Stopped by a signal (ours after a stop, or the scheduler's to the worker itself).
+      const auto restart = newest_complete_restart(w.dir);
+      const std::string reason =
+          restart ? fmt::format("interrupted at step {}; a rerun continues from its restart "
+                                "file", *restart)
+                  : "interrupted before the shear run; a rerun starts it again";
+      store.fail_run(w.run_id, reason);
+      ++summary.interrupted;
+      outcome = "INTERRUPTED: " + reason;
     } else {
       const std::string reason = failure_reason(w.dir, exit);
       store.fail_run(w.run_id, reason);
@@ -196,19 +207,31 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
   };
 
   while ((next < share.size() || !active.empty())) {
-    if (wakeup.stop_signal() != 0) {
+    if (const int stop = wakeup.stop_signal()) {
+      // Workers end their run at the next thermo row and write a restart file; one that
+      // does not within the grace is killed and continues from its last periodic one.
+      for (auto& w : active) w.process.terminate();
+      const auto deadline =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(options.stop_grace_seconds));
       for (auto& w : active) {
+        std::optional<WorkerExit> exit;
+        while (!(exit = w.process.poll()) && Clock::now() < deadline)
+          wakeup.wait(std::chrono::milliseconds(50));
+        if (exit) {
+          finish(w, *exit);
+          continue;
+        }
         w.process.kill_now();
         w.process.wait();
-        store.fail_run(w.run_id, fmt::format("interrupted by signal {} after {:.0f} s",
-                                             wakeup.stop_signal(),
-                                             std::chrono::duration<double>(
-                                                 Clock::now() - w.started).count()));
-        ++summary.failed;
+        store.fail_run(w.run_id, fmt::format("interrupted by signal {}: killed after {:g} s "
+                                             "without stopping",
+                                             stop, options.stop_grace_seconds));
+        ++summary.interrupted;
       }
       active.clear();
       unpublished = true;
-      summary.interrupted = true;
+      summary.stop_signal = stop;
       break;
     }
 

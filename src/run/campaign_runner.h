@@ -31,6 +31,9 @@ struct CampaignRunOptions {
   // Restart files of the shear run every this much strain (0: none); a retried point with
   // a complete restart file continues from it (docs/scaling.md).
   double restart_every_strain = 2.0;
+  // After a stop signal, how long running workers get to end their run at a thermo row
+  // and write a restart file before they are killed (below Slurm's default KillWait, 30 s).
+  double stop_grace_seconds = 20;
 };
 
 struct CampaignRunSummary {
@@ -38,7 +41,8 @@ struct CampaignRunSummary {
   std::size_t already_done = 0;   // skipped: done before this run (or by another task)
   std::size_t done = 0;           // finished by this run
   std::size_t failed = 0;         // failed in this run
-  bool interrupted = false;       // SIGINT/SIGTERM: running points were recorded as failed
+  std::size_t interrupted = 0;    // stopped by the stop signal (recorded as failed runs)
+  int stop_signal = 0;            // SIGINT, SIGTERM or SIGHUP that stopped this run, or 0
 };
 
 // Folder holding one folder per point for a database: "<db without extension>.runs".

@@ -149,6 +149,8 @@ WorkerExit WorkerProcess::wait() {
 
 void WorkerProcess::kill_now() { ::kill(-pid_, SIGKILL); }
 
+void WorkerProcess::terminate() { ::kill(-pid_, SIGTERM); }
+
 std::vector<std::string> worker_command(const std::string& lammps_executable,
                                         const std::string& point_dir, int ranks) {
   if (ranks <= 1) return {lammps_executable, "worker", point_dir};

@@ -27,6 +27,9 @@ class WorkerProcess {
   std::optional<WorkerExit> poll();
   WorkerExit wait();
   void kill_now();
+  // SIGTERM to the worker's process group: it ends its run at the next thermo row and
+  // writes a restart file (src/cli/worker_command.cpp).
+  void terminate();
 
  private:
   explicit WorkerProcess(pid_t pid) : pid_(pid) {}

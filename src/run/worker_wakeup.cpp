@@ -18,7 +18,7 @@ std::atomic<int> g_stop{0};
 
 extern "C" void on_signal(int signal) {
   const int saved = errno;  // a handler must not change errno under the interrupted code
-  if (signal == SIGINT || signal == SIGTERM) g_stop = signal;
+  if (signal == SIGINT || signal == SIGTERM || signal == SIGHUP) g_stop = signal;
   const char byte = 1;
   [[maybe_unused]] const auto n = write(g_pipe[1], &byte, 1);  // full pipe: a byte is there
   errno = saved;
@@ -44,12 +44,14 @@ WorkerWakeup::WorkerWakeup() {
   install(SIGCHLD, old_child_);
   install(SIGINT, old_int_);
   install(SIGTERM, old_term_);
+  install(SIGHUP, old_hup_);  // a closed terminal
 }
 
 WorkerWakeup::~WorkerWakeup() {
   sigaction(SIGCHLD, &old_child_, nullptr);
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
+  sigaction(SIGHUP, &old_hup_, nullptr);
   close(g_pipe[0]);
   close(g_pipe[1]);
   g_pipe[0] = g_pipe[1] = -1;

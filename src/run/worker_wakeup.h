@@ -1,6 +1,6 @@
 #pragma once
 // How the orchestrator sleeps between events without polling: SIGCHLD (a worker ended),
-// SIGINT and SIGTERM (stop) each write a byte to a pipe (the self-pipe trick), and wait()
+// SIGINT, SIGTERM and SIGHUP (stop) each write a byte to a pipe (the self-pipe trick), and wait()
 // blocks in poll() on it until one arrives or the timeout (the next heartbeat) passes. A
 // signal that lands between the caller's last check and poll() leaves its byte in the
 // pipe, so it is never missed. Before this, the orchestrator woke every 20 ms to waitpid
@@ -18,14 +18,14 @@ class WorkerWakeup {
   WorkerWakeup(const WorkerWakeup&) = delete;
   WorkerWakeup& operator=(const WorkerWakeup&) = delete;
 
-  // Returns when a SIGCHLD, SIGINT or SIGTERM has arrived since the last call, or after
+  // Returns when a SIGCHLD or a stop signal has arrived since the last call, or after
   // timeout; drains the pipe.
   void wait(std::chrono::milliseconds timeout);
-  // SIGINT or SIGTERM received since construction, 0 if none.
+  // The stop signal (SIGINT, SIGTERM or SIGHUP) received since construction, 0 if none.
   int stop_signal() const;
 
  private:
-  struct sigaction old_child_ {}, old_int_ {}, old_term_ {};
+  struct sigaction old_child_ {}, old_int_ {}, old_term_ {}, old_hup_ {};
 };
 
 }  // namespace rheo

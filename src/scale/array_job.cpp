@@ -52,6 +52,10 @@ std::string render_sbatch_script(const ArrayJobOptions& o) {
   s += fmt::format("#SBATCH --array={}\n", array_range(tasks, o.max_running));
   s += fmt::format("#SBATCH --ntasks={}\n", o.ranks_per_point);
   s += "#SBATCH --nodes=1\n";
+  // SIGTERM to the task (exec'd below: the orchestrator) a minute before its time limit:
+  // running points end at a thermo row and write a restart file, whatever the site's
+  // KillWait, and the resubmitted array continues them (docs/scaling.md).
+  s += "#SBATCH --signal=B:TERM@60\n";
   if (!o.time_limit.empty()) s += fmt::format("#SBATCH --time={}\n", o.time_limit);
   if (!o.partition.empty()) s += fmt::format("#SBATCH --partition={}\n", o.partition);
   // #SBATCH lines are not read by a shell: a path with spaces cannot be quoted there, so
