@@ -35,10 +35,10 @@ if(NOT RHEO_GIT_REVISION)
 endif()
 configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info.h @ONLY)
 
-# Everything that does not touch LAMMPS internals: spec, render, run orchestration, store,
-# analysis.
+# Everything that does not touch LAMMPS internals: common types, spec, render, run
+# orchestration, store, analysis.
 file(GLOB_RECURSE RHEO_CORE_SOURCES CONFIGURE_DEPENDS
-     src/spec/*.cpp src/render/*.cpp src/run/*.cpp src/store/*.cpp src/analysis/*.cpp
+     src/common/*.cpp src/spec/*.cpp src/render/*.cpp src/run/*.cpp src/store/*.cpp src/analysis/*.cpp
      src/scale/*.cpp)
 add_library(rheo_core STATIC ${RHEO_CORE_SOURCES})
 target_include_directories(rheo_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)

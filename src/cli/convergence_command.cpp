@@ -22,6 +22,7 @@
 #include "analysis/convergence_report.h"
 #include "analysis/gnuplot_figure.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
 #include "run/worker_process.h"
@@ -129,6 +130,7 @@ int convergence_command(const ConvergenceArgs& args) {
                      fmt::format("not an index 0..{} or a point hash of {}", points.size() - 1,
                                  args.spec_path));
   check_writable_db_path(args.db_path);
+  if (!args.plot.empty()) check_output_file("--plot", args.plot);
 
   std::vector<Rung> rungs = ladder(*chosen);
   const std::string stem = fmt::format("{}-conv-{}", spec.name, rungs.front().hash);

@@ -31,6 +31,7 @@
 #include "analysis/value_format.h"
 #include "analysis/viscosity_fits.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "run/stored_analysis.h"
 #include "spec/input_error.h"
 #include "store/db_path.h"
@@ -452,13 +453,6 @@ fs::path friction_plot_path(const fs::path& plot) {
   return plot.parent_path() / (plot.stem().string() + "_mu_J" + plot.extension().string());
 }
 
-void check_output_file(const char* option, const std::string& path) {
-  const fs::path p(path);
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(option, path, "its directory does not exist");
-  if (fs::is_directory(p, ec)) throw InputError(option, path, "is a directory");
-}
 
 }  // namespace
 
@@ -467,6 +461,7 @@ int flow_curve_command(const FlowCurveArgs& args) {
   if (!args.where.empty()) check_where(args.where);
   if (!args.plot.empty()) {
     check_output_file("--plot", args.plot);
+    check_output_file("--plot", friction_plot_path(args.plot).string());  // its companion
     try {
       analysis::gnuplot_terminal_for(args.plot);
     } catch (const std::invalid_argument&) {
@@ -501,32 +496,44 @@ int flow_curve_command(const FlowCurveArgs& args) {
     record_fits(fits, points, args);
   }
 
+  // The files come after the fit is recorded; one that fails to be written (its path was
+  // checked, but a disk can fill) still leaves the table and the fit printed, then exit 1.
   std::map<std::string, std::string> files;
-  if (!args.csv.empty() && !points.empty()) {
-    analysis::write_flow_curve_csv(fs::path(args.csv), rows);
-    files["csv"] = args.csv;
-  }
-  if (!args.plot.empty() && !points.empty()) {
-    analysis::PlotOptions options;
-    if (!args.campaign.empty()) options.title = "campaign " + args.campaign;
-    const FitResult* viscosity_fit =
-        args.fit == "boyer" || fits.empty() ? nullptr : &fits.front().result;
-    analysis::plot_viscosity_curve(rows, viscosity_fit, args.plot, options);
-    files["plot"] = args.plot;
-    const fs::path friction = friction_plot_path(args.plot);
-    try {
-      analysis::plot_friction_law(rows, args.fit == "boyer" ? &boyer : nullptr, friction,
-                                  options);
-      files["plot_mu_J"] = friction.string();
-    } catch (const std::invalid_argument& e) {
-      warnings.push_back(fmt::format("no mu_m(J) figure: {}", e.what()));
+  std::string file_error;
+  try {
+    if (!args.csv.empty() && !points.empty()) {
+      analysis::write_flow_curve_csv(fs::path(args.csv), rows);
+      files["csv"] = args.csv;
     }
+    if (!args.plot.empty() && !points.empty()) {
+      analysis::PlotOptions options;
+      if (!args.campaign.empty()) options.title = "campaign " + args.campaign;
+      const FitResult* viscosity_fit =
+          args.fit == "boyer" || fits.empty() ? nullptr : &fits.front().result;
+      analysis::plot_viscosity_curve(rows, viscosity_fit, args.plot, options);
+      files["plot"] = args.plot;
+      const fs::path friction = friction_plot_path(args.plot);
+      try {
+        analysis::plot_friction_law(rows, args.fit == "boyer" ? &boyer : nullptr, friction,
+                                    options);
+        files["plot_mu_J"] = friction.string();
+      } catch (const std::invalid_argument& e) {
+        warnings.push_back(fmt::format("no mu_m(J) figure: {}", e.what()));
+      }
+    }
+  } catch (const std::exception& e) {
+    file_error = e.what();
   }
+  const auto finish = [&] {
+    if (file_error.empty()) return 0;
+    fmt::print(stderr, "flow-curve: error: an output file was not written: {}\n", file_error);
+    return 1;
+  };
 
   if (args.json) {
     fmt::print("{}\n", output_json(points, fits, args, warnings, files).dump(2));
     for (const auto& w : warnings) fmt::print(stderr, "flow-curve: warning: {}\n", w);
-    return 0;
+    return finish();
   }
 
   const std::string scope =
@@ -553,7 +560,7 @@ int flow_curve_command(const FlowCurveArgs& args) {
     }
   }
   for (const auto& [what, path] : files) fmt::print("wrote {}: {}\n", what, path);
-  return 0;
+  return finish();
 }
 
 }  // namespace rheo::cli

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "render/input_renderer.h"
 #include "spec/campaign_spec.h"
+#include "spec/input_error.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 
@@ -48,6 +49,15 @@ std::string template_dir() {
 
 int render_command(const RenderArgs& args) {
   const CampaignSpec spec = load_campaign_spec(args.spec_path);
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const auto status = fs::status(args.out_dir, ec);
+    if (fs::exists(status) && !fs::is_directory(status))
+      throw InputError("--out", args.out_dir, "exists and is not a directory");
+    fs::create_directories(args.out_dir, ec);
+    if (ec) throw InputError("--out", args.out_dir, "cannot be created: " + ec.message());
+  }
   const auto points = spec.points();
   for (const auto& point : points) {
     const auto dir = std::filesystem::path(args.out_dir) / point_hash(point);

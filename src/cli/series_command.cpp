@@ -14,6 +14,7 @@
 #include "analysis/rheology_quantities.h"
 #include "analysis/value_format.h"
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "spec/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
@@ -65,6 +66,7 @@ int series_command(const SeriesArgs& args) {
                      "\"SELECT point_hash, phi FROM results\"`)");
   }
   if (!args.plot.empty()) {
+    check_output_file("--plot", args.plot);
     try {
       analysis::gnuplot_terminal_for(args.plot);
     } catch (const std::invalid_argument&) {

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
+#include "common/printable_text.h"
 #include "spec/input_error.h"
 
 namespace rheo {
@@ -30,16 +32,10 @@ std::size_t display_width(std::string_view text) {
   }));
 }
 
-// Keeps a cell on one line so the columns stay aligned.
-std::string one_line(std::string text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else out += c;
-  }
-  return out;
+// Keeps a cell on one line so the columns stay aligned, and no byte of it (ESC) reaches
+// the terminal as a control sequence.
+std::string one_line(const std::string& text) {
+  return printable_text(text, std::numeric_limits<std::size_t>::max());
 }
 
 std::string format_table(const QueryResult& result) {
