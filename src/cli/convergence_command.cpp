@@ -22,6 +22,7 @@
 #include "analysis/convergence_report.h"
 #include "analysis/gnuplot_figure.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "cli/output_file.h"
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
@@ -131,6 +132,7 @@ int convergence_command(const ConvergenceArgs& args) {
                                  args.spec_path));
   check_writable_db_path(args.db_path);
   if (!args.plot.empty()) check_output_file("--plot", args.plot);
+  const int jobs = bounded_jobs(args.jobs, 1, "--jobs");
 
   std::vector<Rung> rungs = ladder(*chosen);
   const std::string stem = fmt::format("{}-conv-{}", spec.name, rungs.front().hash);
@@ -152,7 +154,7 @@ int convergence_command(const ConvergenceArgs& args) {
     options.db_path = args.db_path;
     options.template_dir = template_dir();
     options.worker_executable = lammps_executable_path();
-    options.jobs = args.jobs;
+    options.jobs = jobs;
     options.show_progress = !args.quiet;
     const auto summary = run_campaign(rung_spec, j.dump(2), options);
     failed += summary.failed;

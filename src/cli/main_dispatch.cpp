@@ -12,6 +12,7 @@
 
 #include "build_info.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "run/worker_process.h"
 #include "spec/input_error.h"
 
@@ -39,20 +40,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--db", run.db_path, "SQLite results database")
       ->default_val("rheo-campaign.db");
   run_cmd->add_option("--jobs", run.jobs, "points run at once, one worker process each")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   run_cmd->add_option("--ranks-per-point", run.ranks_per_point,
                       "MPI ranks of each point (domain decomposition via mpirun)")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   run_cmd->add_option("--task", run.task, "this task's index (array jobs)")->default_val(0);
   run_cmd->add_option("--of", run.task_count, "number of tasks sharing the campaign")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   run_cmd->add_flag("--quiet", run.quiet, "no progress lines");
   run_cmd->add_flag("--task-store", run.task_store,
                     "write DB.tasks/task-<task>.db, not --db (array tasks; docs/scaling.md)");
   run_cmd->add_option("--restart-every", run.restart_every_strain,
                       "strain between restart files of a shear run (0: none); a killed "
                       "point continues from its newest one")
-      ->default_val(2.0)->check(CLI::NonNegativeNumber);
+      ->default_val(2.0)->check(non_negative_number());
 
   RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "write the LAMMPS inputs of every point");
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
   status_cmd->add_option("--campaign", status.campaign, "only this campaign");
   status_cmd->add_option("--stale-minutes", status.stale_minutes,
                          "a running point whose heartbeat is older is stale")
-      ->default_val(10)->check(CLI::PositiveNumber);
+      ->default_val(10)->check(positive_number());
 
   ArrayArgs array;
   auto* array_cmd = app.add_subcommand("array", "write and submit a Slurm array job");
@@ -85,15 +86,15 @@ int main(int argc, char** argv) {
       ->default_val("rheo-campaign.db");
   array_cmd->add_option("--points-per-task", array.points_per_task,
                         "points per array task (run one after the other)")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   array_cmd->add_option("--ranks-per-point", array.ranks_per_point,
                         "MPI ranks of each point (--ntasks of each array task)")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   array_cmd->add_option("--time", array.time_limit, "time limit per task (HH:MM:SS)");
   array_cmd->add_option("--partition", array.partition, "Slurm partition");
   array_cmd->add_option("--max-running", array.max_running,
                         "tasks running at once (the %K of --array)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   array_cmd->add_option("--script", array.script_path,
                         "where the sbatch script goes (default DB.tasks/array.sbatch)");
   array_cmd->add_flag("--dry-run", array.dry_run,
@@ -133,9 +134,14 @@ int main(int argc, char** argv) {
   conv_cmd->add_option("--tolerance", conv.tolerance, "relative error accepted")
       ->default_val(0.03);
   conv_cmd->add_option("--jobs", conv.jobs, "points run at once")
-      ->default_val(1)->check(CLI::PositiveNumber);
+      ->default_val(1)->check(positive_number());
   conv_cmd->add_flag("--quiet", conv.quiet, "no progress lines");
 
+  // CLI11 would take an unknown command for a stray argument ("A subcommand is required").
+  if (argc >= 2 && argv[1][0] != '-' && !is_command(app, argv[1])) {
+    std::fprintf(stderr, "rheo-campaign: %s\n", unknown_command_message(app, argv[1]).c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
 #include "run/worker_process.h"
@@ -44,7 +45,7 @@ int run_command(const RunArgs& args) {
   options.db_path = args.db_path;
   options.template_dir = template_dir();
   options.worker_executable = lammps_executable_path();
-  options.jobs = args.jobs;
+  options.jobs = bounded_jobs(args.jobs, args.ranks_per_point, "--jobs");
   options.ranks_per_point = args.ranks_per_point;
   options.task = args.task;
   options.task_count = args.task_count;
