@@ -79,7 +79,7 @@ TEST(ArrayJob, ScriptHasTheDirectivesAndTheTaskCommand) {
   EXPECT_EQ(s.rfind("#!/bin/bash\n", 0), 0u);
   EXPECT_NE(s.find("#SBATCH --array=0-3%2\n"), std::string::npos) << s;
   EXPECT_NE(s.find("#SBATCH --ntasks=2\n"), std::string::npos);
-  EXPECT_NE(s.find("#SBATCH --signal=B:TERM@60\n"), std::string::npos);
+  EXPECT_NE(s.find("#SBATCH --signal=B:TERM@120\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --time=01:30:00\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --partition=short\n"), std::string::npos);
   EXPECT_NE(s.find("#SBATCH --output=/scratch/u/logs/slurm-%A_%a.out\n"), std::string::npos);
@@ -121,6 +121,26 @@ TEST(ArrayJob, MalformedOptionsAreRefused) {
     o.time_limit = ok;
     EXPECT_NO_THROW(render_sbatch_script(o)) << ok;
   }
+}
+
+TEST(SbatchScript, StopSignalOnlyWhenTheLimitLeavesRoomForIt) {
+  EXPECT_DOUBLE_EQ(time_limit_minutes("90"), 90);
+  EXPECT_DOUBLE_EQ(time_limit_minutes("05:30"), 5.5);
+  EXPECT_DOUBLE_EQ(time_limit_minutes("01:30:00"), 90);
+  EXPECT_DOUBLE_EQ(time_limit_minutes("2-12"), 2 * 1440 + 12 * 60);
+  EXPECT_DOUBLE_EQ(time_limit_minutes("1-00:10"), 1440 + 10);
+  EXPECT_DOUBLE_EQ(time_limit_minutes("1-00:00:30"), 1440.5);
+  ArrayJobOptions o;
+  o.executable = "/opt/rheo-campaign";
+  o.spec_path = "/s.json";
+  o.db_path = "/d.db";
+  o.points = 2;
+  o.time_limit = "00:09:00";  // Slurm may signal a minute early: none
+  EXPECT_EQ(render_sbatch_script(o).find("--signal"), std::string::npos);
+  o.time_limit = "00:10:00";
+  EXPECT_NE(render_sbatch_script(o).find("#SBATCH --signal=B:TERM@120\n"), std::string::npos);
+  o.time_limit.clear();  // the partition's limit, hours as a rule
+  EXPECT_NE(render_sbatch_script(o).find("#SBATCH --signal=B:TERM@120\n"), std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "common/printable_text.h"
 #include "run/worker_process.h"
 #include "scale/array_job.h"
 #include "scale/collected_status.h"
@@ -131,14 +134,6 @@ int array_command(const ArrayArgs& args) {
     return 0;
   }
 
-  // The main database exists from the start (status reads it with the task databases).
-  {
-    std::ifstream in(args.spec_path);
-    std::ostringstream spec_text;
-    spec_text << in.rdbuf();
-    ResultsStore store = ResultsStore::open(main_db);
-    store.add_points(store.upsert_campaign(spec.name, spec_text.str()), records);
-  }
   fs::create_directories(job.output_dir);
   const std::string script_path = args.script_path.empty()
                                       ? (fs::path(task_store_dir(main_db)) / "array.sbatch").string()
@@ -148,17 +143,42 @@ int array_command(const ArrayArgs& args) {
     out << render_sbatch_script(job);
     if (!out.flush()) throw std::runtime_error("cannot write " + script_path);
   }
+  // Submitted held, then the campaign is added to the main database (status reads it
+  // with the task databases, and the tasks skip its done points), then released: a
+  // failed sbatch leaves the main database as it was, and no task starts before it.
   int status = 0;
   const std::string out =
-      run_and_capture("sbatch --parsable " +
+      run_and_capture("sbatch --parsable --hold " +
                           shell_quote("--output=" + job.output_dir + "/slurm-%A_%a.out") + " " +
                           shell_quote(script_path) + " 2>&1",
                       status);
   if (status != 0) {
-    std::fprintf(stderr, "rheo-campaign: sbatch failed (status %d): %s", status, out.c_str());
+    std::fprintf(stderr, "rheo-campaign: sbatch failed (status %d), nothing stored: %s\n", status,
+                 printable_text(out).c_str());
     return 1;
   }
-  std::string job_id = out.substr(0, out.find_first_of(";\n"));
+  const std::string job_id = out.substr(0, out.find_first_of(";\n"));
+  const bool numeric_id = !job_id.empty() && std::all_of(job_id.begin(), job_id.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0;
+  });
+  if (!numeric_id)
+    throw std::runtime_error("sbatch printed no job id: " + printable_text(out));
+  try {
+    std::ifstream in(args.spec_path);
+    std::ostringstream spec_text;
+    spec_text << in.rdbuf();
+    ResultsStore store = ResultsStore::open(main_db);
+    store.add_points(store.upsert_campaign(spec.name, spec_text.str()), records);
+  } catch (...) {
+    run_and_capture("scancel " + job_id + " 2>&1", status);
+    throw;
+  }
+  const std::string released = run_and_capture("scontrol release " + job_id + " 2>&1", status);
+  if (status != 0) {
+    std::fprintf(stderr, "rheo-campaign: array job %s is held: scontrol release failed "
+                 "(status %d): %s\n", job_id.c_str(), status, printable_text(released).c_str());
+    return 1;
+  }
   fmt::print("submitted array job {} ({} tasks) from {}\n", job_id, tasks, script_path);
   fmt::print("{}\n", job_id);
   return 0;

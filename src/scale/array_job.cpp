@@ -4,6 +4,7 @@
 
 #include <regex>
 #include <stdexcept>
+#include <vector>
 
 #include "scale/shell_quote.h"
 
@@ -41,6 +42,34 @@ void validate_array_options(const ArrayJobOptions& o) {
       throw std::invalid_argument("paths with newlines cannot go into an sbatch script");
 }
 
+double time_limit_minutes(const std::string& limit) {
+  // Slurm's forms: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
+  double days = 0;
+  std::string rest = limit;
+  if (const auto dash = limit.find('-'); dash != std::string::npos) {
+    days = std::stod(limit.substr(0, dash));
+    rest = limit.substr(dash + 1);
+  }
+  std::vector<double> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto colon = rest.find(':', start);
+    parts.push_back(std::stod(rest.substr(start, colon - start)));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  double minutes = 0;
+  if (days > 0 || limit.find('-') != std::string::npos) {
+    const double units[] = {60, 1, 1.0 / 60};  // hours, minutes, seconds
+    for (std::size_t k = 0; k < parts.size() && k < 3; ++k) minutes += parts[k] * units[k];
+  } else if (parts.size() == 3) {
+    minutes = parts[0] * 60 + parts[1] + parts[2] / 60;
+  } else {
+    minutes = parts[0] + (parts.size() > 1 ? parts[1] / 60 : 0);
+  }
+  return days * 24 * 60 + minutes;
+}
+
 std::string render_sbatch_script(const ArrayJobOptions& o) {
   validate_array_options(o);
   const std::size_t tasks = array_task_count(o.points, o.points_per_task);
@@ -52,10 +81,12 @@ std::string render_sbatch_script(const ArrayJobOptions& o) {
   s += fmt::format("#SBATCH --array={}\n", array_range(tasks, o.max_running));
   s += fmt::format("#SBATCH --ntasks={}\n", o.ranks_per_point);
   s += "#SBATCH --nodes=1\n";
-  // SIGTERM to the task (exec'd below: the orchestrator) a minute before its time limit:
-  // running points end at a thermo row and write a restart file, whatever the site's
-  // KillWait, and the resubmitted array continues them (docs/scaling.md).
-  s += "#SBATCH --signal=B:TERM@60\n";
+  // SIGTERM to the task (exec'd below: the orchestrator) two minutes before its time
+  // limit: running points end at a thermo row and write a restart file, whatever the
+  // site's KillWait, and the resubmitted array continues them (docs/scaling.md). Slurm
+  // may send it up to a minute early, so not for limits under 10 minutes.
+  if (o.time_limit.empty() || time_limit_minutes(o.time_limit) >= 10)
+    s += "#SBATCH --signal=B:TERM@120\n";
   if (!o.time_limit.empty()) s += fmt::format("#SBATCH --time={}\n", o.time_limit);
   if (!o.partition.empty()) s += fmt::format("#SBATCH --partition={}\n", o.partition);
   // #SBATCH lines are not read by a shell: a path with spaces cannot be quoted there, so

@@ -34,6 +34,10 @@ std::string array_range(std::size_t tasks, std::optional<int> max_running);
 void validate_array_options(const ArrayJobOptions& options);
 
 // The whole script, starting with "#!/bin/bash".
+// Minutes of a Slurm time limit (MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS), as
+// validated by render_sbatch_script.
+double time_limit_minutes(const std::string& limit);
+
 std::string render_sbatch_script(const ArrayJobOptions& options);
 
 }  // namespace rheo

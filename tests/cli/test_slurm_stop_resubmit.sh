@@ -1,0 +1,79 @@
+# Slurm's stop, then the resubmit (issue 14, finding 9), on a real single-node Slurm
+# (scripts/slurm-local): a one-point array task gets SIGTERM mid-run as at its time limit
+# (`scancel --batch --signal=TERM`, what `#SBATCH --signal=B:TERM@120` delivers); the task
+# writes a restart file, records the point as interrupted and ends with 143. `merge`, then
+# the same `array` again: the new task continues from the restart file, and eta_r equals an
+# uninterrupted run's within 1e-5 relative (test_stop_signals.sh). Skipped (exit 0, "SKIP")
+# only when Slurm cannot be installed on this machine.
+source "$(dirname "$0")/lib.sh"
+
+slurm="$SRC/scripts/slurm-local"
+export RHEO_SLURM_DIR=${RHEO_SLURM_DIR:-/tmp/rheo-slurm}
+was_running=0
+[ -f "$RHEO_SLURM_DIR/slurmctld.pid" ] && kill -0 "$(cat "$RHEO_SLURM_DIR/slurmctld.pid")" 2>/dev/null &&
+  was_running=1
+if ! "$slurm" start > "$WORK/slurm-start.out" 2>&1; then
+  if ! command -v slurmctld >/dev/null; then
+    echo "SKIP: Slurm could not be installed here: $(tail -n 3 "$WORK/slurm-start.out")"
+    exit 0
+  fi
+  fail "scripts/slurm-local start failed: $(cat "$WORK/slurm-start.out")"
+fi
+[ "$was_running" = 1 ] || trap '"$slurm" stop >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
+eval "$("$slurm" env)"
+
+cat > "$WORK/spec.json" <<'JSON'
+{"name": "slurmstop", "base": {"a_over_L": 0.068, "stiffness_number": 1e-4,
+ "stokes_number": 0.05, "mu": 0.1, "phi": 0.44, "strain": 1.0, "seed": 4242}}
+JSON
+db="$WORK/main.db"
+
+wait_for_job() {  # $1 = job id; waits until it has left the queue
+  for _ in $(seq 1 600); do
+    [ -z "$(squeue -h -j "$1" 2>/dev/null)" ] && return 0
+    sleep 1
+  done
+  fail "job $1 did not end in 10 minutes"
+}
+
+"$BIN" array "$WORK/spec.json" --scheduler slurm --db "$db" --time 00:30:00 \
+  > "$WORK/submit.out" 2>&1 || fail "array: $(cat "$WORK/submit.out")"
+job=$(tail -n 1 "$WORK/submit.out")
+grep -q -- "--signal=B:TERM@120" "$db.tasks/array.sbatch" || fail "no --signal in the script"
+rows=0
+for _ in $(seq 1 1200); do
+  dir=$(ls -d "$WORK/main.runs"/*/ 2>/dev/null | head -n1 || true)
+  if [ -n "$dir" ] && [ -f "$dir/run.log" ]; then
+    rows=$(awk '$1 ~ /^[0-9]+$/ && NF >= 10' "$dir/run.log" | wc -l)
+    [ "$rows" -ge 15 ] && break
+  fi
+  sleep 0.1
+done
+[ "$rows" -ge 15 ] || fail "the shear run did not start: $(cat "$db.tasks/logs/"* 2>/dev/null)"
+scancel --batch --signal=TERM "$job" || fail "scancel"
+wait_for_job "$job"
+log=$(cat "$db.tasks/logs/"*)
+grep -q "interrupted by SIGTERM" <<<"$log" || fail "the task did not report the stop: $log"
+step=$(ls "$dir" | sed -n 's/^restart\.\([0-9][0-9]*\)$/\1/p' | sort -n | tail -n1)
+[ -n "$step" ] || fail "no restart file: $(ls "$dir")"
+"$BIN" merge --db "$db" > /dev/null || fail "merge after the stop"
+sqlite3 "$db" "SELECT error FROM runs" | grep -q "^interrupted at step $step" ||
+  fail "not recorded as interrupted: $(sqlite3 "$db" 'SELECT status, error FROM runs')"
+echo "ok: SIGTERM to the task: restart.$step, recorded as interrupted"
+
+rm -f "$db.tasks/logs/"*
+"$BIN" array "$WORK/spec.json" --scheduler slurm --db "$db" --time 00:30:00 \
+  > "$WORK/resubmit.out" 2>&1 || fail "resubmit: $(cat "$WORK/resubmit.out")"
+wait_for_job "$(tail -n 1 "$WORK/resubmit.out")"
+"$BIN" merge --db "$db" > /dev/null || fail "merge after the resubmit"
+grep -q "resuming from the restart file of step $step" "$dir/worker.out" "$db.tasks/logs/"* ||
+  grep -q "read_restart" "$dir/run.log" || fail "the resubmitted task did not resume"
+[ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")" -eq 1 ] || fail "not done once"
+
+"$BIN" run "$WORK/spec.json" --db "$WORK/ref.db" --quiet > /dev/null || fail "reference run"
+a=$(sqlite3 "$db" "SELECT printf('%.17g', eta_r) FROM results WHERE status = 'done'")
+b=$(sqlite3 "$WORK/ref.db" "SELECT printf('%.17g', eta_r) FROM results")
+awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
+  printf "eta_r stopped and resubmitted %s, uninterrupted %s, relative difference %.2g\n", a, b, d
+  exit !(d <= 1e-5) }' || fail "eta_r after the resubmit differs"
+echo "PASS: Slurm's stop, then the resubmit, continues the point"
