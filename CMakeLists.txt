@@ -40,6 +40,8 @@ configure_file(src/build_info.h.in ${CMAKE_BINARY_DIR}/generated/build_info.h @O
 file(GLOB_RECURSE RHEO_CORE_SOURCES CONFIGURE_DEPENDS
      src/common/*.cpp src/spec/*.cpp src/render/*.cpp src/run/*.cpp src/store/*.cpp src/analysis/*.cpp
      src/scale/*.cpp)
+# The worker's stages drive LAMMPS: they go into rheo-campaign-lammps only.
+list(REMOVE_ITEM RHEO_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/run/point_stages.cpp)
 add_library(rheo_core STATIC ${RHEO_CORE_SOURCES})
 target_include_directories(rheo_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(rheo_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3
@@ -71,7 +73,8 @@ add_executable(rheo-campaign src/main.cpp ${RHEO_CLI_SOURCES})
 target_link_libraries(rheo-campaign PRIVATE rheo_core CLI11::CLI11)
 target_compile_definitions(rheo-campaign PRIVATE
     RHEO_DEFAULT_TEMPLATE_DIR="${CMAKE_SOURCE_DIR}/templates")
-add_executable(rheo-campaign-lammps src/lammps_main.cpp src/cli/worker_command.cpp)
+add_executable(rheo-campaign-lammps src/lammps_main.cpp src/cli/worker_command.cpp
+               src/run/point_stages.cpp)
 target_link_libraries(rheo-campaign-lammps PRIVATE rheo_core rheo_lammps)
 add_dependencies(rheo-campaign rheo-campaign-lammps)
 

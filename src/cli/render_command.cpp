@@ -11,6 +11,8 @@
 
 #include "cli/commands.h"
 #include "render/input_renderer.h"
+#include "render/point_file.h"
+#include "render/point_folder.h"
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
 #include "spec/lammps_mapping.h"
@@ -63,8 +65,11 @@ int render_command(const RenderArgs& args) {
     const auto dir = std::filesystem::path(args.out_dir) / point_hash(point);
     render_point_inputs(template_dir(), map_to_lammps(point), point, dir.string());
     const LammpsSettings settings = map_to_lammps(point);
-    std::ofstream(dir / "point.json") << point_to_json(point).dump(2) << "\n";
-    std::ofstream(dir / "lammps.json") << settings_json(settings).dump(2) << "\n";
+    write_point_file(dir, point);
+    std::ofstream settings_file(dir / kLammpsSettingsFile);
+    settings_file << settings_json(settings).dump(2) << "\n";
+    if (!settings_file.flush())
+      throw std::runtime_error("cannot write " + (dir / kLammpsSettingsFile).string());
     fmt::print("{}  {}\n", dir.string(), canonical_point_json(point));
   }
   fmt::print("rendered {} point(s) of campaign '{}' into {}\n", points.size(), spec.name,

@@ -1,199 +1,24 @@
 // `rheo-campaign worker DIR`: internal; runs one point's rendered inputs in DIR. Started
 // by `run` as its own process (or under mpirun for a multi-rank point), so that a LAMMPS
-// error, which ends the process, ends only this point.
-//
-// Stages: in.create in one LAMMPS instance, then a check of the packing's largest contact
-// overlap (creation.json; above kMaxCreationOverlap the worker fails the point); in.run in
-// a fresh instance, and with target_error the same run continued in chunks until the
-// relative standard error of eta_r meets the target or max_strain is reached (stop.json).
-// docs/numerics.md explains both. A killed point retried from its restart file runs
-// in.resume instead of both stages, and continues the same chunks (docs/scaling.md).
-// SIGTERM, SIGINT or SIGHUP ends the shear run at its next thermo row, where the worker
-// writes restart.<step> and exits with kWorkerInterrupted (docs/scaling.md).
-#include <fmt/format.h>
+// error, which ends the process, ends only this point. The stages are run/point_stages.h;
+// a killed point retried from its restart file runs in.resume instead of both, and
+// continues the same chunks (docs/scaling.md).
 #include <mpi.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include "analysis/rheology_quantities.h"
 #include "cli/commands.h"
 #include "lammps/lammps_session.h"
 #include "lammps/stop_request.h"
-#include "run/chunk_stopping.h"
-#include "run/log_parser.h"
-#include "run/restart_resume.h"
-#include "run/run_summary.h"
-#include "run/worker_exit_status.h"
+#include "render/point_file.h"
+#include "render/point_folder.h"
+#include "run/point_stages.h"
 #include "spec/lammps_mapping.h"
-#include "spec/parameter_keys.h"
 
 namespace rheo::cli {
-namespace {
-
-// point.json (canonical point JSON written by the runner) back into a point.
-DimensionlessPoint read_point(const char* path) {
-  std::ifstream in(path);
-  const auto json = nlohmann::ordered_json::parse(in);
-  DimensionlessPoint point;
-  for (const auto& key : parameter_keys()) {
-    if (!json.contains(key.name)) continue;
-    set_parameter(point, key.name, parse_parameter_value(key, json[key.name], key.name));
-  }
-  if (json.contains("replica")) point.replica = json["replica"].get<int>();
-  return point;
-}
-
-void write_json(const char* path, const nlohmann::json& json) {
-  std::ofstream(std::string(path) + ".partial") << json.dump(1) << "\n";
-  std::rename((std::string(path) + ".partial").c_str(), path);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Largest contact overlap of the packing, in units of a: granular hooke without damping
-// gives the normal force k_n delta for each touching pair (compute pair/local force).
-double max_overlap(LammpsInstance& lmp, const LammpsSettings& s) {
-  lmp.command("compute rheo_pairs all pair/local force");
-  lmp.command("compute rheo_fmax all reduce max c_rheo_pairs");
-  lmp.command("thermo_style custom step ke c_rheo_fmax");
-  lmp.command("run 0 post no");
-  const double force = lmp.compute_scalar("rheo_fmax");  // -1e20 when nothing touches
-  return std::max(0.0, force) / s.k_n / s.radius_small;
-}
-
-int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
-                 int rank) {
-  const auto start = std::chrono::steady_clock::now();
-  LammpsInstance lmp("create.log", comm);
-  lmp.file("in.create");
-  const long long steps = lmp.current_step();
-  const double wall = seconds_since(start);
-  const double overlap = max_overlap(lmp, s);
-  const bool ok = overlap <= kMaxCreationOverlap;
-  if (rank == 0) {
-    write_json("creation.json", {{"max_overlap", overlap},
-                                 {"overlap_bound", kMaxCreationOverlap},
-                                 {"compressed", s.compress_steps > 0},
-                                 {"steps", steps},
-                                 {"wall_seconds", wall}});
-    std::printf("creation: %lld steps, %.1f s, max overlap %.3g a (bound %.3g a)\n", steps,
-                wall, overlap, kMaxCreationOverlap);
-    if (!ok)
-      std::fprintf(stderr,
-                   "packing creation failed: max overlap %.3g a after %lld steps is above "
-                   "the bound %.3g a (phi = %g is too close to jamming for this protocol)\n",
-                   overlap, steps, kMaxCreationOverlap, point.phi);
-    std::fflush(stdout);
-  }
-  return ok ? 0 : kWorkerCreationFailed;
-}
-
-// The stop signal received by any rank, 0 if none (every rank gets the same answer).
-int any_rank_stop_signal(MPI_Comm comm) {
-  int local = local_stop_signal(), any = 0;
-  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, comm);
-  return any;
-}
-
-// A stop signal ended the shear run: its state goes to restart.<step>, which a rerun of
-// the point continues from (the log has its thermo row at that step, so the runner counts
-// the file as complete).
-int interrupted(LammpsInstance& lmp, int rank, int signal) {
-  const long long step = lmp.current_step();
-  lmp.command("write_restart restart." + std::to_string(step));
-  lmp.flush_log();
-  if (rank == 0) {
-    std::printf("interrupted by signal %d at step %lld: restart.%lld written\n", signal, step,
-                step);
-    std::fflush(stdout);
-  }
-  return kWorkerInterrupted;
-}
-
-// input: in.run, or in.resume for a point continued from its restart file; either way the
-// chunks decide on the whole series, the parts logged before a kill (run.part<k>.log)
-// joined with run.log, as the runner will store it.
-int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
-                int rank, const char* input) {
-  if (const int signal = any_rank_stop_signal(comm)) {  // arrived during the creation
-    if (rank == 0) std::printf("interrupted by signal %d before the shear run\n", signal);
-    return kWorkerInterrupted;
-  }
-  LammpsInstance lmp("run.log", comm);
-  lmp.file_stopping_on_signal(input, s.thermo_every);
-  if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
-  if (!(point.target_error > 0)) return 0;
-  const bool resumed = std::strcmp(input, "in.resume") == 0;
-
-  const double max_strain = point.max_strain > 0 ? point.max_strain : 10 * point.strain;
-  const double strain_per_step = s.shear_rate * s.timestep;
-  std::string reason;
-  double rel_error = NAN, eta_r = NAN, strain = 0;
-  int chunks = 1;
-  while (true) {
-    lmp.flush_log();
-    int decision = 0;  // 0 continue, 1 stop; decided on rank 0 and broadcast
-    double next_strain = 0;
-    if (rank == 0) {
-      const auto series = joined_stress_series(".", s.timestep);
-      strain = series.samples.empty() ? 0 : series.samples.back().step * strain_per_step;
-      if (auto unstable = instability_reason(series, s)) {
-        reason = "unstable";
-        decision = 1;
-      } else {
-        const auto run = analysis::analyse_run(series, s.shear_rate, s.fluid_viscosity);
-        eta_r = run.quantities.eta_r.mean;
-        rel_error = std::abs(run.quantities.eta_r.std_error / eta_r);
-        const ChunkDecision next = decide_after_chunk(
-            {strain, run.steady_state.cut_strain, rel_error, run.steady_state.no_plateau},
-            {point.target_error, max_strain, point.strain}, strain_per_step);
-        decision = next.stop ? 1 : 0;
-        reason = next.reason;
-        next_strain = next.next_strain;
-      }
-      std::printf("chunk %d: strain %.3f, eta_r %.4g, relative error %.3g (target %.3g)%s\n",
-                  chunks, strain, eta_r, rel_error, point.target_error,
-                  decision ? (", stop: " + reason).c_str() : "");
-      std::fflush(stdout);
-    }
-    MPI_Bcast(&decision, 1, MPI_INT, 0, comm);
-    MPI_Bcast(&next_strain, 1, MPI_DOUBLE, 0, comm);
-    if (decision) break;
-    if (const int signal = any_rank_stop_signal(comm)) return interrupted(lmp, rank, signal);
-    const long long steps = std::max(1LL, std::llround(next_strain / strain_per_step));
-    // `pre yes` (the default): fix deform derives its tilt schedule and box rate at setup
-    // from this run's first and last step. With `pre no` a chunk kept the schedule of the
-    // run before: the tilt jumped back to that run's start and swept it again over this
-    // chunk's length (seen with xy in the thermo output).
-    lmp.command(fmt::format("run {} post no", steps));
-    if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
-    ++chunks;
-  }
-  if (rank == 0)
-    write_json("stop.json", {{"stop_reason", reason},
-                             {"target_error", point.target_error},
-                             {"max_strain", max_strain},
-                             {"strain", strain},
-                             {"chunks", chunks},  // of this attempt
-                             {"resumed", resumed},
-                             {"relative_error", std::isfinite(rel_error)
-                                                    ? nlohmann::json(rel_error)
-                                                    : nlohmann::json(nullptr)}});
-  return 0;
-}
-
-}  // namespace
 
 int worker_main(int argc, char** argv) {
   if (argc != 2) {
@@ -208,23 +33,24 @@ int worker_main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   int status = 0;
-  if (access("in.resume", R_OK) == 0 && access("point.json", R_OK) == 0) {
+  if (access(kResumeInputFile, R_OK) == 0 && access(kPointFile, R_OK) == 0) {
     // A killed point continued from its newest restart file (docs/scaling.md), with the
     // rest of its chunks when it runs to a target error.
-    const DimensionlessPoint point = read_point("point.json");
+    const DimensionlessPoint point = read_point_file(".");
     install_stop_handlers();  // after MPI_Init, which may install handlers of its own
-    status = shear_stage(point, map_to_lammps(point), MPI_COMM_WORLD, rank, "in.resume");
-  } else if (access("in.resume", R_OK) == 0) {
-    run_lammps_stages({{"in.resume", "run.log"}}, MPI_COMM_WORLD);
-  } else if (access("point.json", R_OK) != 0) {
+    status = shear_stage(point, map_to_lammps(point), MPI_COMM_WORLD, rank, kResumeInputFile);
+  } else if (access(kResumeInputFile, R_OK) == 0) {
+    run_lammps_stages({{kResumeInputFile, kRunLogFile}}, MPI_COMM_WORLD);
+  } else if (access(kPointFile, R_OK) != 0) {
     // A folder rendered by hand (rheo-campaign render): the two stages as they are.
-    run_lammps_stages({{"in.create", "create.log"}, {"in.run", "run.log"}}, MPI_COMM_WORLD);
+    run_lammps_stages({{kCreateInputFile, kCreateLogFile}, {kRunInputFile, kRunLogFile}},
+                      MPI_COMM_WORLD);
   } else {
-    const DimensionlessPoint point = read_point("point.json");
+    const DimensionlessPoint point = read_point_file(".");
     const LammpsSettings settings = map_to_lammps(point);
     install_stop_handlers();
     status = create_stage(point, settings, MPI_COMM_WORLD, rank);
-    if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank, "in.run");
+    if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank, kRunInputFile);
   }
   MPI_Finalize();
   return status;

@@ -4,21 +4,12 @@
 #include <map>
 #include <string>
 
+#include "render/point_folder.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
 
 namespace rheo {
 
-// Fixed file names inside a point's folder (the templates hard-code the logs and data).
-inline constexpr const char* kCreateInputFile = "in.create";
-inline constexpr const char* kRunInputFile = "in.run";
-inline constexpr const char* kCreateLogFile = "create.log";
-inline constexpr const char* kRunLogFile = "run.log";
-inline constexpr const char* kPackingDataFile = "data.file";
-// Resume of a killed shear run (docs/scaling.md): in.resume reads restart.resume, the
-// newest complete restart.<step> that in.run (or an earlier in.resume) wrote.
-inline constexpr const char* kResumeInputFile = "in.resume";
-inline constexpr const char* kResumeRestartFile = "restart.resume";
 // Strain between two restart files of the shear run unless the runner says otherwise.
 inline constexpr double kDefaultRestartEveryStrain = 2.0;
 

@@ -12,6 +12,8 @@
 
 #include "build_info.h"
 #include "render/input_renderer.h"
+#include "render/point_file.h"
+#include "render/point_folder.h"
 #include "run/file_text.h"
 #include "run/log_parser.h"
 #include "run/progress_reader.h"
@@ -58,7 +60,7 @@ std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
       return text;
     }
   }
-  std::string tail = read_file_text(dir / "worker.out");
+  std::string tail = read_file_text(dir / kWorkerOutputFile);
   if (tail.size() > 2000) tail = tail.substr(tail.size() - 2000);
   while (!tail.empty() && (tail.back() == '\n' || tail.back() == ' ')) tail.pop_back();
   if (!exit.exited_normally || exit.exit_code != 0) {
@@ -277,10 +279,10 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
         render_point_inputs(options.template_dir, record.settings, record.point, dir.string(),
                             options.restart_every_strain);
       }
-      std::ofstream(dir / "point.json") << record.json << "\n";
+      write_point_file(dir, record.point);
       auto process = WorkerProcess::start(
           worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
-          (dir / "worker.out").string());
+          (dir / kWorkerOutputFile).string());
       active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now(),
                         LogProgress((dir / kRunLogFile).string())});
       unpublished = true;

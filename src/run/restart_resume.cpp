@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "render/point_folder.h"
 #include "run/file_text.h"
 #include "run/log_parser.h"
 
@@ -96,7 +97,7 @@ std::vector<StressSample> absolute_samples(const ParsedLog& parsed) {
 std::vector<fs::path> run_log_parts(const fs::path& dir) {
   std::vector<fs::path> parts;
   for (int k = 1;; ++k) {
-    const fs::path part = dir / ("run.part" + std::to_string(k) + ".log");
+    const fs::path part = dir / run_log_part_file(k);
     std::error_code ec;
     if (!fs::exists(part, ec)) break;
     parts.push_back(part);
@@ -107,7 +108,7 @@ std::vector<fs::path> run_log_parts(const fs::path& dir) {
 std::optional<std::int64_t> newest_complete_restart(const fs::path& dir) {
   std::optional<std::int64_t> logged;
   auto logs = run_log_parts(dir);
-  logs.push_back(dir / "run.log");
+  logs.push_back(dir / kRunLogFile);
   for (const auto& log : logs) {
     const auto last = last_logged_step(log);
     if (last && (!logged || *last > *logged)) logged = last;
@@ -122,10 +123,10 @@ std::optional<std::int64_t> newest_complete_restart(const fs::path& dir) {
 void prepare_resume(const fs::path& dir, std::int64_t step) {
   const auto parts = run_log_parts(dir);
   std::error_code ec;
-  if (fs::exists(dir / "run.log", ec))
-    fs::rename(dir / "run.log", dir / ("run.part" + std::to_string(parts.size() + 1) + ".log"));
-  const fs::path chosen = dir / ("restart." + std::to_string(step));
-  fs::copy_file(chosen, dir / "restart.resume", fs::copy_options::overwrite_existing);
+  if (fs::exists(dir / kRunLogFile, ec))
+    fs::rename(dir / kRunLogFile, dir / run_log_part_file(static_cast<int>(parts.size()) + 1));
+  const fs::path chosen = dir / restart_file(step);
+  fs::copy_file(chosen, dir / kResumeRestartFile, fs::copy_options::overwrite_existing);
   for (const auto& [s, path] : restart_files(dir))
     if (s != step) fs::remove(path, ec);
 }
@@ -133,11 +134,11 @@ void prepare_resume(const fs::path& dir, std::int64_t step) {
 void remove_restart_files(const fs::path& dir) {
   std::error_code ec;
   for (const auto& [step, path] : restart_files(dir)) fs::remove(path, ec);
-  fs::remove(dir / "restart.resume", ec);
+  fs::remove(dir / kResumeRestartFile, ec);
 }
 
 StressSeries joined_stress_series(const fs::path& dir, double timestep) {
-  return joined_stress_series(dir, timestep, parse_lammps_log(read_file_text(dir / "run.log")));
+  return joined_stress_series(dir, timestep, parse_lammps_log(read_file_text(dir / kRunLogFile)));
 }
 
 StressSeries joined_stress_series(const fs::path& dir, double timestep,
