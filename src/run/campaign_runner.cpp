@@ -85,106 +85,159 @@ std::string work_root_for(const std::string& db_path) {
   return (path.parent_path() / (path.stem().string() + ".runs")).string();
 }
 
-CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spec_json,
-                                const CampaignRunOptions& options) {
-  CampaignRunSummary summary;
-  // A task database's live copy is private and published by snapshots (below): it needs
-  // no journal on disk or syncs of its own.
-  ResultsStore store = options.publish_path.empty()
-                           ? ResultsStore::open(options.db_path)
-                           : ResultsStore::open_private_copy(options.db_path);
+namespace {
 
-  std::vector<PointRecord> records;
-  for (const auto& point : spec.points())
-    records.push_back({point_hash(point), canonical_point_json(point), point,
-                       map_to_lammps(point)});
-  summary.points = records.size();
-  const std::int64_t campaign_id = store.upsert_campaign(spec.name, spec_json);
-  store.add_points(campaign_id, records);
-
-  // This task's share of the campaign: a fixed partition of the spec's point order, so
-  // every task of an array computes the same split without talking to the others.
+// The points of this task: k % task_count == task in the spec's order (every task of an
+// array computes the same split without talking to the others), less those done or
+// running here (runnable) or done in another database.
+std::vector<const PointRecord*> task_share(const std::vector<PointRecord>& records,
+                                           const CampaignRunOptions& options,
+                                           const std::unordered_set<std::string>& runnable,
+                                           const std::unordered_set<std::string>& done_elsewhere,
+                                           std::size_t& skipped) {
   std::vector<const PointRecord*> share;
-  const auto to_run_list = store.points_to_run(campaign_id);
-  const std::unordered_set<std::string> to_run(to_run_list.begin(), to_run_list.end());
-  std::unordered_set<std::string> done_elsewhere;
-  for (const auto& other : options.skip_done_in) {
-    const auto hashes = done_point_hashes(other);
-    done_elsewhere.insert(hashes.begin(), hashes.end());
-  }
   for (std::size_t k = 0; k < records.size(); ++k) {
     if (static_cast<int>(k % options.task_count) != options.task) continue;
-    if (!to_run.count(records[k].hash) || done_elsewhere.count(records[k].hash)) {
-      ++summary.already_done;
+    if (!runnable.count(records[k].hash) || done_elsewhere.count(records[k].hash)) {
+      ++skipped;
       continue;
     }
     share.push_back(&records[k]);
   }
-  if (options.show_progress)
-    fmt::print("campaign '{}': {} points, {} already done or running elsewhere, {} to run "
-               "here ({} at once)\n",
-               spec.name, records.size(), summary.already_done, share.size(), options.jobs);
-  std::fflush(stdout);
+  return share;
+}
 
-  const fs::path work_root =
-      options.work_root.empty() ? work_root_for(options.db_path) : options.work_root;
-  // The task database is published once per round of changes (docs/scaling.md): a point
-  // that ends and the next that starts make one snapshot, taken before the orchestrator
-  // sleeps again, so nothing stored waits for a later event to be published.
-  std::optional<SnapshotPublisher> publisher;
-  if (!options.publish_path.empty()) publisher.emplace(options.db_path, options.publish_path);
-  bool unpublished = true;  // the campaign and its points, before any point starts
-  auto publish_changes = [&] {
-    if (publisher && unpublished) publisher->publish();
-    unpublished = false;
-  };
-  WorkerWakeup wakeup;  // SIGCHLD, SIGINT, SIGTERM
+// One `run` of a campaign: its share of the points, the workers running them, and what
+// has been stored. run() is the loop; each step of a point's life is one method.
+class CampaignRun {
+ public:
+  CampaignRun(const CampaignSpec& spec, const std::string& spec_json,
+              const CampaignRunOptions& options)
+      : spec_(spec), options_(options),
+        // A task database's live copy is private and published by snapshots: it needs
+        // no journal on disk or syncs of its own.
+        store_(options.publish_path.empty() ? ResultsStore::open(options.db_path)
+                                            : ResultsStore::open_private_copy(options.db_path)),
+        work_root_(options.work_root.empty() ? work_root_for(options.db_path)
+                                             : options.work_root) {
+    for (const auto& point : spec.points())
+      records_.push_back({point_hash(point), canonical_point_json(point), point,
+                          map_to_lammps(point)});
+    summary_.points = records_.size();
+    campaign_id_ = store_.upsert_campaign(spec.name, spec_json);
+    store_.add_points(campaign_id_, records_);
+    if (!options.publish_path.empty()) publisher_.emplace(options.db_path, options.publish_path);
+  }
 
-  std::vector<ActiveWorker> active;
-  std::size_t next = 0;
-  std::size_t started = 0;
-  auto last_progress = Clock::now();
+  CampaignRunSummary run() {
+    take_share();
+    while (next_ < share_.size() || !active_.empty()) {
+      if (const int signal = wakeup_.stop_signal()) {
+        stop_all(signal);
+        break;
+      }
+      finish_ended();
+      start_free_slots();
+      beat_if_due();
+      publish_changes();
+      // Until a worker ends, a stop is asked for, or the next heartbeat is due.
+      if (!active_.empty())
+        wakeup_.wait(std::chrono::ceil<std::chrono::milliseconds>(next_beat() - Clock::now()));
+    }
+    publish_changes();  // an interrupted run's rows; a task with nothing to run
+    return summary_;
+  }
 
-  auto finish = [&](ActiveWorker& w, const WorkerExit& exit) {
-    const double wall =
-        std::chrono::duration<double>(Clock::now() - w.started).count();
+ private:
+  void take_share() {
+    const auto runnable_list = store_.points_to_run(campaign_id_);
+    const std::unordered_set<std::string> runnable(runnable_list.begin(), runnable_list.end());
+    std::unordered_set<std::string> done_elsewhere;
+    for (const auto& other : options_.skip_done_in) {
+      const auto hashes = done_point_hashes(other);
+      done_elsewhere.insert(hashes.begin(), hashes.end());
+    }
+    share_ = task_share(records_, options_, runnable, done_elsewhere, summary_.already_done);
+    if (options_.show_progress)
+      fmt::print("campaign '{}': {} points, {} already done or running elsewhere, {} to run "
+                 "here ({} at once)\n",
+                 spec_.name, records_.size(), summary_.already_done, share_.size(),
+                 options_.jobs);
+    std::fflush(stdout);
+  }
+
+  // Ended workers first, so that their slots are filled in the same round.
+  void finish_ended() {
+    for (std::size_t i = 0; i < active_.size();) {
+      if (auto exit = active_[i].process.poll()) {
+        finish(active_[i], *exit);
+        active_.erase(active_.begin() + static_cast<std::ptrdiff_t>(i));
+      } else {
+        ++i;
+      }
+    }
+  }
+
+  void start_free_slots() {
+    while (next_ < share_.size() && static_cast<int>(active_.size()) < options_.jobs)
+      start(*share_[next_++]);
+  }
+
+  void start(const PointRecord& record) {
+    const fs::path dir = work_root_ / record.hash;
+    RunStart run_start;
+    run_start.point_hash = record.hash;
+    run_start.campaign_id = campaign_id_;
+    run_start.workdir = dir.string();
+    run_start.tool_version = kToolVersion;
+    run_start.git_revision = kGitRevision;
+    const auto run_id = store_.begin_run(run_start);
+    if (!run_id) {  // done or taken by a live orchestrator since we listed it
+      ++summary_.already_done;
+      return;
+    }
+    // A retried point continues from its newest complete restart file if it has one (the
+    // old log kept as run.part<k>.log); otherwise it starts from a clean folder: stale
+    // logs must not be read as its own.
+    std::error_code ec;
+    const auto restart = fs::exists(dir, ec) ? newest_complete_restart(dir) : std::nullopt;
+    if (restart) {
+      prepare_resume(dir, *restart);
+      render_resume_input(options_.template_dir, record.settings, record.point, dir.string(),
+                          options_.restart_every_strain, *restart);
+      if (options_.show_progress)
+        fmt::print("{} phi={:g}: resuming from the restart file of step {}\n", record.hash,
+                   record.point.phi, *restart);
+    } else {
+      fs::remove_all(dir, ec);
+      fs::create_directories(dir);
+      render_point_inputs(options_.template_dir, record.settings, record.point, dir.string(),
+                          options_.restart_every_strain);
+    }
+    write_point_file(dir, record.point);
+    auto process = WorkerProcess::start(
+        worker_command(options_.worker_executable, dir.string(), options_.ranks_per_point),
+        (dir / kWorkerOutputFile).string());
+    active_.push_back({record, *run_id, ++started_, dir, process, Clock::now(), 0,
+                       Clock::now(), LogProgress((dir / kRunLogFile).string())});
+    unpublished_ = true;
+    if (options_.show_progress)
+      fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started_,
+                 share_.size(), record.hash, record.point.phi,
+                 record.settings.n_large + record.settings.n_small, record.settings.run_steps);
+    std::fflush(stdout);
+  }
+
+  // Stores what a worker leaves: a result, an interruption or a failure.
+  void finish(ActiveWorker& w, const WorkerExit& exit) {
+    const double wall = std::chrono::duration<double>(Clock::now() - w.started).count();
     const auto run_log = parse_lammps_log(read_file_text(w.dir / kRunLogFile));
     const bool complete = exit.exited_normally && exit.exit_code == 0 &&
                           !run_log.blocks.empty() && run_log.blocks.back().complete() &&
                           !run_log.error;
     std::string outcome;
     if (complete) {
-      try {
-        // A point resumed from a restart file ran in parts (run.part<k>.log, run.log).
-        const auto series = joined_stress_series(w.dir, w.record.settings.timestep, run_log);
-        // A run that went unstable (allow_unstable) is failed, never stored as a result.
-        if (auto unstable = instability_reason(series, w.record.settings))
-          throw std::runtime_error(*unstable);
-        auto result = summarise_run(series, w.record.point, w.record.settings,
-                                    contact_statistics(run_log, w.record.settings));
-        attach_worker_records(result, w.dir.string());
-        RunCompletion completion;
-        // All chunks of a run continued to a target error (docs/numerics.md).
-        completion.steps = series.samples.empty() ? run_log.blocks.back().loop->steps
-                                                  : series.samples.back().step;
-        completion.wall_seconds = wall;
-        completion.lammps_version = version_from_line(run_log.version_line);
-        store.finish_run(w.run_id, series, result, completion);
-        remove_restart_files(w.dir);  // done: nothing will resume from them
-        ++summary.done;
-        outcome = result.eta_r ? fmt::format("done, eta_r = {:.4g} +- {:.2g}", *result.eta_r,
-                                             result.eta_r_err.value_or(NAN))
-                               : "done, eta_r undefined";
-        if (!result.quality_flags.empty()) outcome += " [" + result.quality_flags + "]";
-      } catch (const std::exception& e) {
-        const std::string what = e.what();
-        const std::string reason = what.rfind("numerically unstable", 0) == 0
-                                       ? what
-                                       : "could not store the run: " + what;
-        store.fail_run(w.run_id, reason);
-        ++summary.failed;
-        outcome = "FAILED: " + reason;
-      }
+      outcome = store_result(w, run_log, wall);
     } else if (exit.exited_normally && exit.exit_code == kWorkerInterrupted) {
       // Stopped by a signal (ours after a stop, or the scheduler's to the worker itself).
       const auto restart = newest_complete_restart(w.dir);
@@ -192,155 +245,158 @@ CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spe
           restart ? fmt::format("interrupted at step {}; a rerun continues from its restart "
                                 "file", *restart)
                   : "interrupted before the shear run; a rerun starts it again";
-      store.fail_run(w.run_id, reason);
-      ++summary.interrupted;
+      store_.fail_run(w.run_id, reason);
+      ++summary_.interrupted;
       outcome = "INTERRUPTED: " + reason;
     } else {
       const std::string reason = failure_reason(w.dir, exit);
-      store.fail_run(w.run_id, reason);
-      ++summary.failed;
+      store_.fail_run(w.run_id, reason);
+      ++summary_.failed;
       outcome = "FAILED: " + reason;
     }
-    unpublished = true;
-    if (options.show_progress)
-      fmt::print("[{}/{}] {} phi={:g} ({:.0f} s): {}\n", w.ordinal, share.size(),
+    unpublished_ = true;
+    if (options_.show_progress)
+      fmt::print("[{}/{}] {} phi={:g} ({:.0f} s): {}\n", w.ordinal, share_.size(),
                  w.record.hash, w.record.point.phi, wall, outcome);
     std::fflush(stdout);
-  };
+  }
 
-  while ((next < share.size() || !active.empty())) {
-    if (const int stop = wakeup.stop_signal()) {
-      // Workers end their run at the next thermo row and write a restart file; one that
-      // does not within the grace is killed and continues from its last periodic one.
-      for (auto& w : active) w.process.terminate();
-      const auto deadline =
-          Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(options.stop_grace_seconds));
-      for (auto& w : active) {
-        std::optional<WorkerExit> exit;
-        while (!(exit = w.process.poll()) && Clock::now() < deadline)
-          wakeup.wait(std::chrono::milliseconds(50));
-        if (exit) {
-          finish(w, *exit);
-          continue;
-        }
-        w.process.kill_now();
-        w.process.wait();
-        store.fail_run(w.run_id, fmt::format("interrupted by signal {}: killed after {:g} s "
-                                             "without stopping",
-                                             stop, options.stop_grace_seconds));
-        ++summary.interrupted;
-      }
-      active.clear();
-      unpublished = true;
-      summary.stop_signal = stop;
-      break;
-    }
-
-    // Ended workers first, so that their slots are filled in the same round.
-    for (std::size_t i = 0; i < active.size();) {
-      if (auto exit = active[i].process.poll()) {
-        finish(active[i], *exit);
-        active.erase(active.begin() + static_cast<std::ptrdiff_t>(i));
-      } else {
-        ++i;
-      }
-    }
-
-    while (next < share.size() && static_cast<int>(active.size()) < options.jobs) {
-      const PointRecord& record = *share[next++];
-      const fs::path dir = work_root / record.hash;
-      RunStart start;
-      start.point_hash = record.hash;
-      start.campaign_id = campaign_id;
-      start.workdir = dir.string();
-      start.tool_version = kToolVersion;
-      start.git_revision = kGitRevision;
-      const auto run_id = store.begin_run(start);
-      if (!run_id) {  // done or taken by a live orchestrator since we listed it
-        ++summary.already_done;
-        continue;
-      }
-      // A retried point continues from its newest complete restart file if it has one
-      // (the old log kept as run.part<k>.log); otherwise it starts from a clean folder:
-      // stale logs must not be read as its own.
-      std::error_code ec;
-      const auto restart = fs::exists(dir, ec) ? newest_complete_restart(dir) : std::nullopt;
-      if (restart) {
-        prepare_resume(dir, *restart);
-        render_resume_input(options.template_dir, record.settings, record.point, dir.string(),
-                            options.restart_every_strain, *restart);
-        if (options.show_progress)
-          fmt::print("{} phi={:g}: resuming from the restart file of step {}\n", record.hash,
-                     record.point.phi, *restart);
-      } else {
-        fs::remove_all(dir, ec);
-        fs::create_directories(dir);
-        render_point_inputs(options.template_dir, record.settings, record.point, dir.string(),
-                            options.restart_every_strain);
-      }
-      write_point_file(dir, record.point);
-      auto process = WorkerProcess::start(
-          worker_command(options.worker_executable, dir.string(), options.ranks_per_point),
-          (dir / kWorkerOutputFile).string());
-      active.push_back({record, *run_id, ++started, dir, process, Clock::now(), 0, Clock::now(),
-                        LogProgress((dir / kRunLogFile).string())});
-      unpublished = true;
-      if (options.show_progress)
-        fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started,
-                   share.size(), record.hash, record.point.phi,
-                   record.settings.n_large + record.settings.n_small,
-                   record.settings.run_steps);
-      std::fflush(stdout);
-    }
-
-    bool beat = false;
-    if (!active.empty() && Clock::now() - last_progress >
-                               std::chrono::duration<double>(options.progress_interval_seconds)) {
-      last_progress = Clock::now();
-      beat = true;
-      // Heartbeats: `status` tells a live run from one whose node died (docs/scaling.md).
-      for (auto& w : active) store.heartbeat(w.run_id);
-      unpublished = true;
-    }
-    if (options.show_progress && beat) {
-      for (auto& w : active) {
-        const auto now = Clock::now();
-        const double elapsed = std::chrono::duration<double>(now - w.started).count();
-        const auto steps = w.progress.read();
-        if (!steps) {
-          fmt::print("[{}/{}] {} phi={:g}: creating packing ({:.0f} s)\n", w.ordinal,
-                     share.size(), w.record.hash, w.record.point.phi, elapsed);
-          continue;
-        }
-        // The first reading after creation has no earlier one to take a rate from.
-        std::string rate = "rate pending";
-        if (w.last_steps > 0) {
-          const double since = std::chrono::duration<double>(now - w.last_reading).count();
-          rate = fmt::format("{:.0f} steps/s",
-                             (static_cast<double>(*steps) - w.last_steps) / since);
-        }
-        const auto& s = w.record.settings;
-        fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}, {} ({:.0f} s)\n", w.ordinal,
-                   share.size(), w.record.hash, w.record.point.phi,
-                   static_cast<double>(*steps) * s.timestep * s.shear_rate,
-                   w.record.point.strain, rate, elapsed);
-        w.last_steps = static_cast<double>(*steps);
-        w.last_reading = now;
-      }
-      std::fflush(stdout);
-    }
-    publish_changes();
-    // Until a worker ends, a stop is asked for, or the next heartbeat is due.
-    if (!active.empty()) {
-      const auto due = last_progress + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(
-                                               options.progress_interval_seconds));
-      wakeup.wait(std::chrono::ceil<std::chrono::milliseconds>(due - Clock::now()));
+  // A complete run's series and analysis into the store; the outcome line.
+  std::string store_result(const ActiveWorker& w, const ParsedLog& run_log, double wall) {
+    try {
+      // A point resumed from a restart file ran in parts (run.part<k>.log, run.log).
+      const auto series = joined_stress_series(w.dir, w.record.settings.timestep, run_log);
+      // A run that went unstable (allow_unstable) is failed, never stored as a result.
+      if (auto unstable = instability_reason(series, w.record.settings))
+        throw std::runtime_error(*unstable);
+      auto result = summarise_run(series, w.record.point, w.record.settings,
+                                  contact_statistics(run_log, w.record.settings));
+      attach_worker_records(result, w.dir.string());
+      RunCompletion completion;
+      // All chunks of a run continued to a target error (docs/numerics.md).
+      completion.steps = series.samples.empty() ? run_log.blocks.back().loop->steps
+                                                : series.samples.back().step;
+      completion.wall_seconds = wall;
+      completion.lammps_version = version_from_line(run_log.version_line);
+      store_.finish_run(w.run_id, series, result, completion);
+      remove_restart_files(w.dir);  // done: nothing will resume from them
+      ++summary_.done;
+      std::string outcome =
+          result.eta_r ? fmt::format("done, eta_r = {:.4g} +- {:.2g}", *result.eta_r,
+                                     result.eta_r_err.value_or(NAN))
+                       : "done, eta_r undefined";
+      if (!result.quality_flags.empty()) outcome += " [" + result.quality_flags + "]";
+      return outcome;
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const std::string reason = what.rfind("numerically unstable", 0) == 0
+                                     ? what
+                                     : "could not store the run: " + what;
+      store_.fail_run(w.run_id, reason);
+      ++summary_.failed;
+      return "FAILED: " + reason;
     }
   }
-  publish_changes();  // an interrupted run's failed rows; a task with nothing to run
-  return summary;
+
+  // Workers end their run at the next thermo row and write a restart file; one that does
+  // not within the grace is killed and continues from its last periodic one.
+  void stop_all(int signal) {
+    for (auto& w : active_) w.process.terminate();
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(
+                                                 options_.stop_grace_seconds));
+    for (auto& w : active_) {
+      std::optional<WorkerExit> exit;
+      while (!(exit = w.process.poll()) && Clock::now() < deadline)
+        wakeup_.wait(std::chrono::milliseconds(50));
+      if (exit) {
+        finish(w, *exit);
+        continue;
+      }
+      w.process.kill_now();
+      w.process.wait();
+      store_.fail_run(w.run_id, fmt::format("interrupted by signal {}: killed after {:g} s "
+                                            "without stopping",
+                                            signal, options_.stop_grace_seconds));
+      ++summary_.interrupted;
+    }
+    active_.clear();
+    unpublished_ = true;
+    summary_.stop_signal = signal;
+  }
+
+  Clock::time_point next_beat() const {
+    return last_beat_ + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(options_.progress_interval_seconds));
+  }
+
+  // Heartbeats: `status` tells a live run from one whose node died (docs/scaling.md).
+  void beat_if_due() {
+    if (active_.empty() || Clock::now() <= next_beat()) return;
+    last_beat_ = Clock::now();
+    for (auto& w : active_) store_.heartbeat(w.run_id);
+    unpublished_ = true;
+    if (options_.show_progress) print_progress();
+  }
+
+  void print_progress() {
+    for (auto& w : active_) {
+      const auto now = Clock::now();
+      const double elapsed = std::chrono::duration<double>(now - w.started).count();
+      const auto steps = w.progress.read();
+      if (!steps) {
+        fmt::print("[{}/{}] {} phi={:g}: creating packing ({:.0f} s)\n", w.ordinal,
+                   share_.size(), w.record.hash, w.record.point.phi, elapsed);
+        continue;
+      }
+      // The first reading after creation has no earlier one to take a rate from.
+      std::string rate = "rate pending";
+      if (w.last_steps > 0) {
+        const double since = std::chrono::duration<double>(now - w.last_reading).count();
+        rate = fmt::format("{:.0f} steps/s",
+                           (static_cast<double>(*steps) - w.last_steps) / since);
+      }
+      const auto& s = w.record.settings;
+      fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}, {} ({:.0f} s)\n", w.ordinal,
+                 share_.size(), w.record.hash, w.record.point.phi,
+                 static_cast<double>(*steps) * s.timestep * s.shear_rate, w.record.point.strain,
+                 rate, elapsed);
+      w.last_steps = static_cast<double>(*steps);
+      w.last_reading = now;
+    }
+    std::fflush(stdout);
+  }
+
+  // The task database is published once per round of changes (docs/scaling.md): a point
+  // that ends and the next that starts make one snapshot, taken before the orchestrator
+  // sleeps again, so nothing stored waits for a later event to be published.
+  void publish_changes() {
+    if (publisher_ && unpublished_) publisher_->publish();
+    unpublished_ = false;
+  }
+
+  const CampaignSpec& spec_;
+  const CampaignRunOptions& options_;
+  ResultsStore store_;
+  const fs::path work_root_;
+  std::vector<PointRecord> records_;
+  std::int64_t campaign_id_ = 0;
+  std::optional<SnapshotPublisher> publisher_;
+  bool unpublished_ = true;  // the campaign and its points, before any point starts
+  WorkerWakeup wakeup_;      // SIGCHLD and the stop signals
+  std::vector<const PointRecord*> share_;
+  std::size_t next_ = 0;     // of share_
+  std::size_t started_ = 0;
+  std::vector<ActiveWorker> active_;
+  Clock::time_point last_beat_ = Clock::now();
+  CampaignRunSummary summary_;
+};
+
+}  // namespace
+
+CampaignRunSummary run_campaign(const CampaignSpec& spec, const std::string& spec_json,
+                                const CampaignRunOptions& options) {
+  return CampaignRun(spec, spec_json, options).run();
 }
 
 }  // namespace rheo
