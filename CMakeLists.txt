@@ -110,4 +110,8 @@ foreach(test_script ${RHEO_SCRIPT_TESTS})
   add_test(NAME cli.${test_name} COMMAND bash ${test_script} $<TARGET_FILE:rheo-campaign>
            ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli.${test_name} PROPERTIES TIMEOUT 1200)
+  # The Slurm tests share one single-node Slurm, which each starts and stops.
+  if(test_name MATCHES "slurm")
+    set_tests_properties(cli.${test_name} PROPERTIES RESOURCE_LOCK slurm)
+  endif()
 endforeach()

@@ -1,14 +1,13 @@
 // `rheo-campaign run SPEC [--db PATH] [--jobs N] [--ranks-per-point P] [--task i --of T]`
 #include <fmt/format.h>
 #include <malloc.h>
-#include <sched.h>
 #include <sys/resource.h>
 
 #include <unistd.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -16,9 +15,10 @@
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
 #include "run/worker_process.h"
+#include "scale/ensemble_mode.h"
+#include "scale/local_task_store.h"
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
-#include "scale/task_store.h"
 #include "store/db_path.h"
 
 namespace rheo::cli {
@@ -52,52 +52,26 @@ int run_command(const RunArgs& args) {
   options.show_progress = !args.quiet;
   options.restart_every_strain = args.restart_every_strain;
 
-  // Ensemble mode (docs/scaling.md): started as K copies by `mpirun -np K`, rank 0 is the
-  // orchestrator with K / P points at once, each a worker under its own `mpirun -np P`;
-  // the other ranks leave at once, so their cores go to those workers.
-  if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE")) {
-    const int world = std::atoi(size);
-    const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
-    if (rank && std::atoi(rank) != 0) return 0;
-    if (world > 1) {
-      // mpirun binds rank 0 to one core and its workers would inherit that binding, all
-      // sharing the core: give the orchestrator (and so its workers) every core it may use.
-      cpu_set_t all;
-      CPU_ZERO(&all);
-      for (int c = 0; c < CPU_SETSIZE; ++c) CPU_SET(c, &all);
-      sched_setaffinity(0, sizeof(all), &all);
-      options.jobs = std::max(1, world / args.ranks_per_point);
-      fmt::print("ensemble mode: {} ranks, {} ranks per point: {} points at once\n", world,
-                 args.ranks_per_point, options.jobs);
-    }
+  if (const auto role = ensemble_role(args.ranks_per_point)) {
+    if (!role->orchestrator) return 0;
+    release_core_binding();
+    options.jobs = role->points_at_once;
+    fmt::print("ensemble mode: {} ranks, {} ranks per point: {} points at once\n", role->world,
+               args.ranks_per_point, options.jobs);
   }
 
-  // A task database (docs/scaling.md): live on the local disk, published after every
-  // change to MAIN.tasks/task-<i>.db; done points of MAIN are skipped.
+  // A task database (docs/scaling.md): done points of the main database are skipped.
   const bool array_task = std::getenv("SLURM_ARRAY_TASK_ID") && args.task_count > 1;
-  std::string local_db;
+  std::optional<LocalTaskStore> task_store;
   if (args.task_store || array_task) {
-    namespace fs = std::filesystem;
-    const std::string published = task_store_path(args.db_path, args.task);
-    fs::create_directories(task_store_dir(args.db_path));
-    const char* tmp = std::getenv("TMPDIR");
-    local_db = (fs::path(tmp && *tmp ? tmp : "/tmp") /
-                fmt::format("rheo-task-{}-{}.db", getpid(), args.task))
-                   .string();
-    std::error_code ec;
-    if (fs::exists(published, ec)) fs::copy_file(published, local_db,
-                                                fs::copy_options::overwrite_existing);
-    options.db_path = local_db;
-    options.publish_path = published;
+    task_store.emplace(args.db_path, args.task);
+    options.db_path = task_store->local_path();
+    options.publish_path = task_store->published_path();
     options.work_root = work_root_for(args.db_path);
     options.skip_done_in = {args.db_path};
   }
   const auto summary = run_campaign(spec, spec_text.str(), options);
-  if (!local_db.empty()) {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"})
-      std::filesystem::remove(local_db + suffix, ec);
-  }
+  task_store.reset();
 
   // CPU time of this process (the orchestrator: set-up, rendering, progress, parsing,
   // analysis, store, publishing) and of its ended workers: the orchestration overhead
