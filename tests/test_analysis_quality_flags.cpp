@@ -19,6 +19,13 @@ TEST(QualityFlags, Thresholds) {
   EXPECT_EQ(quality_flags(ok, std::nullopt, 0.01, 0.12),
             QualityFlags{QualityFlag::kFewParticles});
   EXPECT_TRUE(quality_flags(ok, NAN, NAN, NAN).empty());  // unknown raises nothing
+  SteadyStateEstimate uncertain, both;
+  uncertain.error_uncertain = true;
+  both.no_plateau = both.error_uncertain = true;
+  EXPECT_EQ(quality_flags(uncertain, std::nullopt, 0.01, 0.05),
+            QualityFlags{QualityFlag::kErrorUncertain});
+  EXPECT_EQ(quality_flags(both, std::nullopt, 0.01, 0.05),
+            (QualityFlags{QualityFlag::kNoPlateau, QualityFlag::kErrorUncertain}));
   EXPECT_EQ(quality_flags(flat, 0.02, 0.5, 0.2).size(), 4u);
   QualityThresholds strict;
   strict.max_stokes_number = 0.001;
@@ -42,6 +49,21 @@ TEST(QualityFlags, StableNamesRoundTrip) {
   EXPECT_EQ(to_string(QualityFlags{}), "");
   EXPECT_THROW(parse_quality_flags("no_plateau,wobbly"), std::invalid_argument);
   EXPECT_FALSE(parse_quality_flag("NO_PLATEAU").has_value());
+  EXPECT_EQ(to_string(QualityFlag::kErrorUncertain), "error_uncertain");
+  EXPECT_EQ(to_string(QualityFlags{QualityFlag::kInertia, QualityFlag::kErrorUncertain,
+                                   QualityFlag::kNoPlateau}),
+            "no_plateau,error_uncertain,inertia");
+  EXPECT_EQ(parse_quality_flags("error_uncertain"), QualityFlags{QualityFlag::kErrorUncertain});
+}
+
+TEST(QualityFlags, OnlyErrorUncertainStaysInTheFits) {
+  EXPECT_FALSE(excludes_from_fits(QualityFlag::kErrorUncertain));
+  for (QualityFlag f : {QualityFlag::kNoPlateau, QualityFlag::kSoftContacts,
+                        QualityFlag::kInertia, QualityFlag::kFewParticles})
+    EXPECT_TRUE(excludes_from_fits(f)) << to_string(f);
+  EXPECT_EQ(fit_exclusion_flags({QualityFlag::kErrorUncertain, QualityFlag::kInertia}),
+            QualityFlags{QualityFlag::kInertia});
+  EXPECT_TRUE(fit_exclusion_flags({QualityFlag::kErrorUncertain}).empty());
 }
 
 }  // namespace

@@ -182,11 +182,26 @@ TEST(SteadyState, RampHasNoPlateau) {
   }
 }
 
-TEST(SteadyState, TooFewIndependentSamplesHasNoPlateau) {
-  // rho = 0.995: g ~ 400 samples, 1000 retained samples are ~2 independent ones.
+TEST(SteadyState, TooFewIndependentSamplesMakeTheErrorUncertain) {
+  // rho = 0.995: g ~ 400 samples, 1000 retained samples are ~2 independent ones. The series
+  // is stationary: its mean is valid, its error a lower bound (error_uncertain, not a
+  // biased no_plateau; until issue 20 both were no_plateau).
   const Series s = synthetic(5, 2000, 0.001, 10, 0, 1, 0.995, 1);
   const SteadyStateEstimate e = estimate_steady_state(s.strain, s.y);
-  EXPECT_TRUE(e.no_plateau);
+  EXPECT_FALSE(e.no_plateau) << e.no_plateau_reason;
+  EXPECT_TRUE(e.error_uncertain);
+  EXPECT_NE(e.error_uncertain_reason.find("autocorrelation time unresolved"), std::string::npos);
+  EXPECT_TRUE(e.no_plateau_reason.empty());
+}
+
+TEST(SteadyState, ReasonsAreSortedIntoTheTwoKindsOfDoubt) {
+  EXPECT_TRUE(is_error_uncertainty_reason("autocorrelation time unresolved"));
+  EXPECT_TRUE(is_error_uncertainty_reason("fewer than 5 independent samples"));
+  EXPECT_TRUE(is_error_uncertainty_reason("fewer than 12 independent samples"));
+  for (const char* biased : {"significant drift", "shorter than the minimum transient",
+                             "too few samples after the cut", "non-finite values",
+                             "empty series", "fewer than", ""})
+    EXPECT_FALSE(is_error_uncertainty_reason(biased)) << biased;
 }
 
 TEST(SteadyState, BadInput) {

@@ -11,7 +11,9 @@ FitData build(const std::vector<FlowCurveRow>& rows, bool include_flagged, Pick 
     d.x.push_back(x);
     d.y.push_back(y);
     d.sigma.push_back(sigma);
-    d.exclusion.push_back(include_flagged ? std::string() : to_string(r.flags));
+    // error_uncertain rows stay in: their errors were inflated (uncertain_error.h).
+    d.exclusion.push_back(include_flagged ? std::string()
+                                          : to_string(fit_exclusion_flags(r.flags)));
   }
   return d;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // FitData from flow-curve rows, index-aligned with the rows (so FitResult::used and
 // ::excluded index the table). Flagged rows are left out with their flags as the reason,
-// unless include_flagged.
+// unless include_flagged; error_uncertain alone does not leave a row out (its error is
+// already inflated).
 #include <vector>
 
 #include "analysis/flow_curve_table.h"

@@ -6,8 +6,9 @@
 namespace rheo::analysis {
 namespace {
 
-constexpr QualityFlag kAllFlags[] = {QualityFlag::kNoPlateau, QualityFlag::kSoftContacts,
-                                     QualityFlag::kInertia, QualityFlag::kFewParticles};
+constexpr QualityFlag kAllFlags[] = {QualityFlag::kNoPlateau, QualityFlag::kErrorUncertain,
+                                     QualityFlag::kSoftContacts, QualityFlag::kInertia,
+                                     QualityFlag::kFewParticles};
 
 bool above(double value, double threshold) { return std::isfinite(value) && value > threshold; }
 
@@ -24,6 +25,7 @@ QualityFlags quality_flags(const SteadyStateEstimate& steady_state,
                            double a_over_L, const QualityThresholds& t) {
   QualityFlags flags;
   if (steady_state.no_plateau) flags.insert(QualityFlag::kNoPlateau);
+  if (steady_state.error_uncertain) flags.insert(QualityFlag::kErrorUncertain);
   if (mean_overlap_over_a && above(*mean_overlap_over_a, t.max_overlap_over_a))
     flags.insert(QualityFlag::kSoftContacts);
   if (above(stokes_number, t.max_stokes_number)) flags.insert(QualityFlag::kInertia);
@@ -31,9 +33,19 @@ QualityFlags quality_flags(const SteadyStateEstimate& steady_state,
   return flags;
 }
 
+bool excludes_from_fits(QualityFlag flag) { return flag != QualityFlag::kErrorUncertain; }
+
+QualityFlags fit_exclusion_flags(const QualityFlags& flags) {
+  QualityFlags out;
+  for (QualityFlag f : flags)
+    if (excludes_from_fits(f)) out.insert(f);
+  return out;
+}
+
 std::string to_string(QualityFlag flag) {
   switch (flag) {
     case QualityFlag::kNoPlateau: return "no_plateau";
+    case QualityFlag::kErrorUncertain: return "error_uncertain";
     case QualityFlag::kSoftContacts: return "soft_contacts";
     case QualityFlag::kInertia: return "inertia";
     case QualityFlag::kFewParticles: return "few_particles";

@@ -10,10 +10,11 @@
 namespace rheo::analysis {
 
 enum class QualityFlag {
-  kNoPlateau,     // "no_plateau": the steady-state estimator found no plateau
-  kSoftContacts,  // "soft_contacts": mean overlap > 1 % of a (not the rate-independent limit)
-  kInertia,       // "inertia": Stokes number > 0.1
-  kFewParticles,  // "few_particles": a/L > 0.1
+  kNoPlateau,       // "no_plateau": the mean is biased (transient not over, drift, too short)
+  kErrorUncertain,  // "error_uncertain": mean valid, its error a lower bound (kept in fits)
+  kSoftContacts,    // "soft_contacts": mean overlap > 1 % of a (not the rate-independent limit)
+  kInertia,         // "inertia": Stokes number > 0.1
+  kFewParticles,    // "few_particles": a/L > 0.1
 };
 
 using QualityFlags = std::set<QualityFlag>;
@@ -29,6 +30,11 @@ struct QualityThresholds {
 QualityFlags quality_flags(const SteadyStateEstimate& steady_state,
                            std::optional<double> mean_overlap_over_a, double stokes_number,
                            double a_over_L, const QualityThresholds& thresholds = {});
+
+// Every flag but error_uncertain leaves a point out of the fits: its error is inflated
+// instead (uncertain_error.h).
+bool excludes_from_fits(QualityFlag flag);
+QualityFlags fit_exclusion_flags(const QualityFlags& flags);  // those of `flags` that do
 
 std::string to_string(QualityFlag flag);
 std::optional<QualityFlag> parse_quality_flag(std::string_view name);

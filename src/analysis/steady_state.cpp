@@ -49,13 +49,32 @@ LinearTrend linear_trend(const double* x, const double* y, std::size_t n, double
   return t;
 }
 
+constexpr const char* kUnresolved = "autocorrelation time unresolved";
+
+void append(std::string& reasons, const std::string& reason) {
+  if (!reasons.empty()) reasons += "; ";
+  reasons += reason;
+}
+
 void flag(SteadyStateEstimate& e, const std::string& reason) {
   e.no_plateau = true;
-  if (!e.no_plateau_reason.empty()) e.no_plateau_reason += "; ";
-  e.no_plateau_reason += reason;
+  append(e.no_plateau_reason, reason);
+}
+
+void flag_error(SteadyStateEstimate& e, const std::string& reason) {
+  e.error_uncertain = true;
+  append(e.error_uncertain_reason, reason);
 }
 
 }  // namespace
+
+bool is_error_uncertainty_reason(const std::string& reason) {
+  const std::string independent = " independent samples";
+  return reason == kUnresolved ||
+         (reason.rfind("fewer than ", 0) == 0 && reason.size() > independent.size() &&
+          reason.compare(reason.size() - independent.size(), independent.size(),
+                         independent) == 0);
+}
 
 std::size_t first_index_at_strain(const std::vector<double>& strain, double min_strain) {
   return static_cast<std::size_t>(
@@ -121,13 +140,15 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
   if (e.n_retained < 3 * std::max<std::size_t>(options.mser_batch, 1)) {
     flag(e, "too few samples after the cut");
   }
+  // The error's doubts: the mean of a stationary stretch stays valid, only its error is
+  // a lower bound (the drift test below still catches a mean that is not stationary).
   if (!m.window_converged) {
     // No window W <= n/4 reached W >= c tau_int: correlated over the whole record.
-    flag(e, "autocorrelation time unresolved");
+    flag_error(e, kUnresolved);
   }
   if (e.n_effective < options.min_independent_samples) {
-    flag(e, "fewer than " + std::to_string(static_cast<int>(options.min_independent_samples)) +
-                " independent samples");
+    const int minimum = static_cast<int>(options.min_independent_samples);
+    flag_error(e, "fewer than " + std::to_string(minimum) + " independent samples");
   }
   const double span = strain.back() - e.cut_strain;
   const double drift = std::abs(trend.slope) * span;

@@ -12,7 +12,7 @@ struct SteadyStateOptions {
   double max_cut_fraction = 0.5;      // ... and never beyond this fraction of the samples
   std::size_t mser_batch = 5;         // MSER-5
   double window_factor = 5.0;         // Sokal's c for the integrated autocorrelation time
-  double min_independent_samples = 5; // fewer effective samples after the cut: no plateau
+  double min_independent_samples = 5; // fewer effective samples: the error is uncertain
   double trend_sigmas = 3.0;          // a drift is significant beyond this many sigma ...
   double trend_relative = 0.05;       // ... and when |slope * span| > this * |mean|
 };
@@ -33,9 +33,19 @@ struct SteadyStateEstimate {
   double trend_slope = 0;        // d y / d strain over the retained part (least squares)
   double trend_slope_error = 0;  // its error, inflated by the residuals' inefficiency
 
+  // Two kinds of doubt (docs/analysis.md, "Two kinds of doubt"). no_plateau: the mean is
+  // biased (non-finite, shorter than the minimum transient, too few samples, drift).
+  // error_uncertain: the mean is a steady-state average but its error is a lower bound
+  // (autocorrelation time unresolved, too few independent samples).
   bool no_plateau = false;
-  std::string no_plateau_reason;  // empty when no_plateau is false
+  std::string no_plateau_reason;       // "; "-joined; empty when no_plateau is false
+  bool error_uncertain = false;
+  std::string error_uncertain_reason;  // the same for error_uncertain
 };
+
+// Whether a reason the estimator gives makes the error uncertain (true) or the mean biased
+// (false). Reads back stores written when every reason came under no_plateau.
+bool is_error_uncertainty_reason(const std::string& reason);
 
 // strain must be non-decreasing and as long as y (std::invalid_argument otherwise). A series
 // with non-finite values or too few samples is returned with no_plateau set and a reason.

@@ -132,7 +132,9 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
         {"trend_slope", ss.trend_slope},
         {"trend_slope_error", ss.trend_slope_error},
         {"no_plateau", ss.no_plateau},
-        {"no_plateau_reason", ss.no_plateau_reason}}}};
+        {"no_plateau_reason", ss.no_plateau_reason},
+        {"error_uncertain", ss.error_uncertain},
+        {"error_uncertain_reason", ss.error_uncertain_reason}}}};
   auto optional_json = [](const std::optional<double>& v) {
     return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
