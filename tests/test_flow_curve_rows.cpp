@@ -81,6 +81,47 @@ TEST(StoredAnalysis, ReadsBackWhatTheRunnerStores) {
   EXPECT_THROW(run_rheology_from_json("not json", 1, 1), std::runtime_error);
 }
 
+TEST(StoredAnalysis, AStoreFromBeforeErrorUncertainIsReadAsToday) {
+  // Until issue 20 an unresolved correlation time was stored as no_plateau, with its reasons
+  // in one list: the uncertain ones become error_uncertain, the biased ones stay.
+  const std::string old_uncertain = R"({"eta_r":{"mean":8.5,"std_error":0.4},
+    "steady_state":{"n_retained":1800,"n_effective":6.2,"no_plateau":true,
+      "no_plateau_reason":"autocorrelation time unresolved"}})";
+  const auto u = run_rheology_from_json(old_uncertain, 0.01, 0.2);
+  EXPECT_FALSE(u.steady_state.no_plateau);
+  EXPECT_TRUE(u.steady_state.no_plateau_reason.empty());
+  EXPECT_TRUE(u.steady_state.error_uncertain);
+  EXPECT_EQ(u.steady_state.error_uncertain_reason, "autocorrelation time unresolved");
+  const analysis::QualityFlags column = {QualityFlag::kNoPlateau, QualityFlag::kInertia};
+  EXPECT_EQ(stored_run_flags(column, old_uncertain),
+            (analysis::QualityFlags{QualityFlag::kErrorUncertain, QualityFlag::kInertia}));
+
+  const std::string old_both = R"({"steady_state":{"no_plateau":true,"no_plateau_reason":
+    "autocorrelation time unresolved; fewer than 5 independent samples; significant drift"}})";
+  const auto b = run_rheology_from_json(old_both, 0.01, 0.2);
+  EXPECT_TRUE(b.steady_state.no_plateau);
+  EXPECT_EQ(b.steady_state.no_plateau_reason, "significant drift");
+  EXPECT_EQ(b.steady_state.error_uncertain_reason,
+            "autocorrelation time unresolved; fewer than 5 independent samples");
+  EXPECT_EQ(stored_run_flags({QualityFlag::kNoPlateau}, old_both),
+            (analysis::QualityFlags{QualityFlag::kNoPlateau, QualityFlag::kErrorUncertain}));
+
+  // A true transient of an old store is unchanged; so is a run without a steady state.
+  const std::string old_short = R"({"steady_state":{"no_plateau":true,
+    "no_plateau_reason":"shorter than the minimum transient"}})";
+  EXPECT_EQ(stored_run_flags({QualityFlag::kNoPlateau}, old_short),
+            analysis::QualityFlags{QualityFlag::kNoPlateau});
+  EXPECT_EQ(stored_run_flags({QualityFlag::kNoPlateau}, R"({"eta_r":{"mean":1}})"),
+            analysis::QualityFlags{QualityFlag::kNoPlateau});
+
+  // Today's records are taken as stored.
+  const std::string now = R"({"steady_state":{"no_plateau":false,"no_plateau_reason":"",
+    "error_uncertain":true,"error_uncertain_reason":"autocorrelation time unresolved"}})";
+  EXPECT_EQ(stored_run_flags({QualityFlag::kErrorUncertain}, now),
+            analysis::QualityFlags{QualityFlag::kErrorUncertain});
+  EXPECT_TRUE(run_rheology_from_json(now, 0.01, 0.2).steady_state.error_uncertain);
+}
+
 TEST(FlowCurveRows, ReplicasOfOnePointAreCombinedLikeCombineReplicas) {
   const std::vector<StoredRun> runs = {
       run("c0", "phi0.55", 0, 0.55, 30, 2),

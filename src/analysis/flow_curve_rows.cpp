@@ -6,7 +6,17 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "analysis/replica_choice.h"
+#include "analysis/uncertain_error.h"
+
 namespace rheo::analysis {
+namespace {
+
+std::string with_reason(const char* flag, const std::string& reason) {
+  return reason.empty() ? std::string(flag) : std::string(flag) + " (" + reason + ")";
+}
+
+}  // namespace
 
 std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs) {
   std::map<std::string, std::vector<const StoredRun*>> groups;
@@ -23,18 +33,41 @@ std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs) {
     });
     const StoredRun& first = *members.front();
     FlowCurvePoint p;
-    std::vector<RunRheology> replica_runs;
+    std::vector<ReplicaDoubt> doubts;
     for (const StoredRun* r : members) {
       if (r->phi != first.phi || r->shear_rate != first.shear_rate) {
         throw std::invalid_argument("replicas " + first.point_hash + " and " + r->point_hash +
                                     " of one point differ in phi or shear rate");
       }
       p.point_hashes.push_back(r->point_hash);
-      replica_runs.push_back(r->run);
-      p.row.flags.insert(r->flags.begin(), r->flags.end());
+      const bool biased = r->flags.count(QualityFlag::kNoPlateau) > 0;
+      const bool uncertain = r->flags.count(QualityFlag::kErrorUncertain) > 0;
+      doubts.push_back({biased, uncertain});
+      for (QualityFlag f : r->flags)  // the doubts are the choice's to set
+        if (f != QualityFlag::kNoPlateau && f != QualityFlag::kErrorUncertain)
+          p.row.flags.insert(f);
+    }
+    const ReplicaChoice choice = choose_replicas(doubts);
+    if (choice.no_plateau) p.row.flags.insert(QualityFlag::kNoPlateau);
+    if (choice.error_uncertain) p.row.flags.insert(QualityFlag::kErrorUncertain);
+    for (std::size_t i : choice.left_out) {
+      const StoredRun& r = *members[i];
+      p.left_out.push_back(
+          {r.point_hash, with_reason("no_plateau", r.run.steady_state.no_plateau_reason)});
+    }
+    std::vector<RunRheology> replica_runs;
+    for (std::size_t i : choice.used) {
+      RunRheology run = members[i]->run;
+      if (doubts[i].error_uncertain) {
+        const SteadyStateEstimate& ss = run.steady_state;
+        const double factor = uncertain_error_factor(ss.n_retained, ss.n_effective);
+        run.quantities = with_errors_scaled(run.quantities, factor);
+        p.inflated.push_back({members[i]->point_hash, factor,
+                              with_reason("error_uncertain", ss.error_uncertain_reason)});
+      }
+      replica_runs.push_back(std::move(run));
     }
     const EnsembleRheology ensemble = combine_replicas(replica_runs);
-    if (ensemble.any_no_plateau) p.row.flags.insert(QualityFlag::kNoPlateau);
     p.row.point = first.point_hash;
     p.row.phi = first.phi;
     p.row.shear_rate = first.shear_rate;
@@ -62,8 +95,9 @@ std::vector<FitPointOutcome> fit_point_outcomes(const std::vector<FlowCurvePoint
   std::vector<FitPointOutcome> outcomes;
   for (std::size_t i = 0; i < points.size(); ++i) {
     FitPointOutcome o;
-    o.used = std::find(fit.used.begin(), fit.used.end(), i) != fit.used.end();
-    if (!o.used) {
+    const bool used = std::find(fit.used.begin(), fit.used.end(), i) != fit.used.end();
+    o.used = used;
+    if (!used) {
       const auto ex = std::find_if(fit.excluded.begin(), fit.excluded.end(),
                                    [&](const ExcludedPoint& e) { return e.index == i; });
       o.reason = ex != fit.excluded.end() ? ex->reason
@@ -72,8 +106,14 @@ std::vector<FitPointOutcome> fit_point_outcomes(const std::vector<FlowCurvePoint
                                                                    : fit.message);
     }
     for (const std::string& hash : points[i].point_hashes) {
-      o.point_hash = hash;
-      outcomes.push_back(o);
+      FitPointOutcome replica = o;
+      replica.point_hash = hash;
+      for (const LeftOutReplica& l : points[i].left_out) {
+        if (l.point_hash != hash) continue;
+        replica.used = false;
+        replica.reason = "left out of the point's mean: " + l.reason;
+      }
+      outcomes.push_back(std::move(replica));
     }
   }
   return outcomes;

@@ -19,20 +19,39 @@ struct StoredRun {
   int replica = 0;
   double phi = 0;
   double shear_rate = 0;
-  QualityFlags flags;
-  RunRheology run;  // per-run means and errors; steady_state.no_plateau is used
+  QualityFlags flags;  // no_plateau and error_uncertain decide (stored_run_flags)
+  RunRheology run;     // per-run means and errors; steady_state's n_retained, n_effective
+                       // size an uncertain error's inflation, its reasons go into notes
+};
+
+// A replica of a row that is not in the row's mean, and why.
+struct LeftOutReplica {
+  std::string point_hash;
+  std::string reason;  // "no_plateau (significant drift)"
+};
+
+// A replica whose error entered the row multiplied by uncertain_error_factor.
+struct InflatedReplica {
+  std::string point_hash;
+  double factor = 1;
+  std::string reason;  // "error_uncertain (autocorrelation time unresolved)"
 };
 
 // A row of the flow curve and the stored points (replicas) it combines.
 struct FlowCurvePoint {
   FlowCurveRow row;                       // row.point = the first replica's hash
-  std::vector<std::string> point_hashes;  // by replica index, then hash
+  std::vector<std::string> point_hashes;  // every replica, by replica index, then hash
+  std::vector<LeftOutReplica> left_out;   // replicas with a biased mean, not in row's mean
+  std::vector<InflatedReplica> inflated;  // used replicas whose error was inflated
 };
 
 // Groups by replica_group; a point hash seen twice (a point shared by two campaigns) counts
-// once. Per group: combine_replicas of the runs, n_replicas, the union of the runs' flags
-// (a group with any no-plateau replica is no_plateau). Rows sorted by phi, shear rate, then
-// group key. Runs of one group must agree on phi and shear rate (std::invalid_argument).
+// once. Per group (choose_replicas, replica_choice.h): replicas with a biased mean are left
+// out while two clean ones remain; the errors of error_uncertain replicas are inflated
+// (uncertain_error.h); combine_replicas of the runs kept gives the quantities, n_replicas
+// counts them. Flags: the union of every replica's flags other than no_plateau and
+// error_uncertain, which the choice sets. Rows sorted by phi, shear rate, then group key.
+// Runs of one group must agree on phi and shear rate (std::invalid_argument).
 std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs);
 
 std::vector<FlowCurveRow> flow_curve_rows(const std::vector<FlowCurvePoint>& points);
@@ -43,8 +62,9 @@ struct FitPointOutcome {
   bool used = false;
   std::string reason;  // why it was left out; empty when used
 };
-// Every replica's hash of every row, with the row's outcome; a row neither used nor excluded
-// (a fit that never ran) is reported unused with the fit's message as the reason.
+// Every replica's hash of every row, with the row's outcome (a replica left out of its row's
+// mean is unused, with that reason); a row neither used nor excluded (a fit that never ran)
+// is reported unused with the fit's message as the reason.
 std::vector<FitPointOutcome> fit_point_outcomes(const std::vector<FlowCurvePoint>& points,
                                                 const FitResult& fit);
 

@@ -1,7 +1,9 @@
 #include "run/stored_analysis.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,44 @@ analysis::MeanWithError value(const nlohmann::json& record, const char* key) {
   const auto it = record.find(key);
   if (it == record.end() || !it->is_object()) return {kNaN, kNaN};
   return {number_or_nan(*it, "mean"), number_or_nan(*it, "std_error")};
+}
+
+std::vector<std::string> split_reasons(const std::string& text) {
+  std::vector<std::string> reasons;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find("; ", start), text.size());
+    if (end > start) reasons.push_back(text.substr(start, end - start));
+    start = end + 2;
+  }
+  return reasons;
+}
+
+std::string joined(const std::vector<std::string>& reasons) {
+  std::string out;
+  for (const std::string& r : reasons) out += (out.empty() ? "" : "; ") + r;
+  return out;
+}
+
+// The two doubts of a stored steady state; one stored before error_uncertain existed has
+// its no_plateau reasons sorted again.
+void read_doubts(const nlohmann::json& s, analysis::SteadyStateEstimate& ss) {
+  ss.no_plateau = s.value("no_plateau", false);
+  ss.no_plateau_reason = s.value("no_plateau_reason", std::string());
+  if (s.contains("error_uncertain")) {
+    ss.error_uncertain = s.value("error_uncertain", false);
+    ss.error_uncertain_reason = s.value("error_uncertain_reason", std::string());
+    return;
+  }
+  if (!ss.no_plateau) return;
+  std::vector<std::string> biased, uncertain;
+  for (const std::string& r : split_reasons(ss.no_plateau_reason))
+    (analysis::is_error_uncertainty_reason(r) ? uncertain : biased).push_back(r);
+  if (uncertain.empty()) return;  // unchanged (also a flag without reasons stays biased)
+  ss.no_plateau = !biased.empty();
+  ss.no_plateau_reason = joined(biased);
+  ss.error_uncertain = true;
+  ss.error_uncertain_reason = joined(uncertain);
 }
 
 std::string without(std::string_view point_json, std::initializer_list<const char*> keys) {
@@ -67,10 +107,24 @@ analysis::RunRheology run_rheology_from_json(std::string_view analysis_json, dou
     ss.correlation_strain = number_or_nan(s, "correlation_strain");
     ss.trend_slope = number_or_nan(s, "trend_slope");
     ss.trend_slope_error = number_or_nan(s, "trend_slope_error");
-    ss.no_plateau = s.value("no_plateau", false);
-    ss.no_plateau_reason = s.value("no_plateau_reason", std::string());
+    read_doubts(s, ss);
   }
   return run;
+}
+
+analysis::QualityFlags stored_run_flags(const analysis::QualityFlags& column,
+                                        std::string_view analysis_json) {
+  const nlohmann::json record = parse_object(analysis_json, "analysis_json");
+  const auto it = record.find("steady_state");
+  if (it == record.end() || !it->is_object()) return column;
+  analysis::SteadyStateEstimate ss;
+  read_doubts(*it, ss);
+  analysis::QualityFlags flags = column;
+  flags.erase(analysis::QualityFlag::kNoPlateau);
+  flags.erase(analysis::QualityFlag::kErrorUncertain);
+  if (ss.no_plateau) flags.insert(analysis::QualityFlag::kNoPlateau);
+  if (ss.error_uncertain) flags.insert(analysis::QualityFlag::kErrorUncertain);
+  return flags;
 }
 
 std::string replica_group_key(std::string_view point_json) {
