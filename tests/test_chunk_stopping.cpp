@@ -57,3 +57,19 @@ TEST(ChunkStopping, NeverLessThanATenthOfTheFirstChunk) {
   EXPECT_FALSE(d.stop);
   EXPECT_NEAR(d.next_strain, 0.15, 1e-12);
 }
+
+TEST(ChunkStopping, AnUnresolvedCorrelationTimeKeepsTheRunGoingLikeADrift) {
+  // Below the target over a 1-strain window, but the autocorrelation time is not resolved
+  // (error_uncertain): the error is a lower bound, so the run goes on, half its strain again.
+  const ChunkState unresolved{2.0, 1.0, 0.01, false, true};
+  const auto d = decide_after_chunk(unresolved, kRule, kStep);
+  EXPECT_FALSE(d.stop);
+  EXPECT_NEAR(d.next_strain, 1.0, 1e-12);  // 0.5 * 2 * 1.1 = 1.1, capped at 3 - 2
+  const auto resolved = decide_after_chunk({2.0, 1.0, 0.01, false, false}, kRule, kStep);
+  EXPECT_TRUE(resolved.stop);
+  EXPECT_EQ(resolved.reason, "target_error_met");
+  // ... up to max_strain, where it stops (and is stored error_uncertain, fitted inflated).
+  const auto end = decide_after_chunk({3.0, 1.0, 0.01, false, true}, kRule, kStep);
+  EXPECT_TRUE(end.stop);
+  EXPECT_EQ(end.reason, "max_strain_reached");
+}

@@ -125,7 +125,8 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
         eta_r = run.quantities.eta_r.mean;
         rel_error = std::abs(run.quantities.eta_r.std_error / eta_r);
         const ChunkDecision next = decide_after_chunk(
-            {strain, run.steady_state.cut_strain, rel_error, run.steady_state.no_plateau},
+            {strain, run.steady_state.cut_strain, rel_error, run.steady_state.no_plateau,
+             run.steady_state.error_uncertain},
             {point.target_error, max_strain, point.strain}, strain_per_step);
         decision = next.stop ? 1 : 0;
         reason = next.reason;

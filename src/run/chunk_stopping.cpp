@@ -8,7 +8,10 @@ namespace rheo {
 ChunkDecision decide_after_chunk(const ChunkState& state, const ChunkRule& rule, double strain_step) {
   ChunkDecision d;
   const double window = state.strain - state.cut_strain;
-  const bool error_known = std::isfinite(state.relative_error) && !state.no_plateau;
+  // A drift and an unresolved correlation time both keep the run going: neither error is
+  // one to stop on.
+  const bool error_known =
+      std::isfinite(state.relative_error) && !state.no_plateau && !state.error_uncertain;
   if (error_known && state.relative_error <= rule.target_error &&
       window >= rule.min_averaging_strain * (1 - 1e-9)) {
     d.stop = true;
@@ -21,8 +24,8 @@ ChunkDecision decide_after_chunk(const ChunkState& state, const ChunkRule& rule,
     return d;
   }
   // Error ~ 1/sqrt(retained strain): the strain still needed, and at least what the
-  // averaging window still lacks. Without a plateau yet (too short to resolve the
-  // correlation time), half the strain so far again.
+  // averaging window still lacks. Without a plateau or a resolved correlation time yet,
+  // half the strain so far again.
   const double retained = std::max(window, 0.1 * state.strain);
   double needed = error_known
                       ? retained * (std::pow(state.relative_error / rule.target_error, 2) - 1)

@@ -10,7 +10,9 @@ struct ChunkState {
   double strain = 0;            // strain reached
   double cut_strain = 0;        // start of the steady state (the analysis' cut)
   double relative_error = 0;    // standard error of eta_r / eta_r (NaN if unknown)
-  bool no_plateau = false;      // the analysis found no steady state yet
+  bool no_plateau = false;      // the analysis found no steady state yet (biased mean)
+  bool error_uncertain = false; // autocorrelation time not resolved yet: the error is a
+                                // lower bound, so it cannot meet the target either
 };
 
 struct ChunkRule {
