@@ -2,6 +2,7 @@
 // Set RHEO_PLOT_DIR to keep them for a look; otherwise they go to a temporary directory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -111,6 +112,33 @@ TEST_F(Plots, StrainSeriesLikeSeedFigure1e) {
   ASSERT_TRUE(drift.no_plateau);
   plot_strain_series(strain, ramp, drift, dir_ / "eta_r_vs_strain_no_plateau.png");
   expect_png(dir_ / "eta_r_vs_strain_no_plateau.png");
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST_F(Plots, ErrorUncertainPointsAreFittedAndDrawnAsOpenSquares) {
+  auto rows = synthetic_rows();
+  rows[5].flags = {QualityFlag::kErrorUncertain};  // kept in the fit, inflated error bar
+  const FitResult mp = fit_maron_pierce(viscosity_fit_data(rows));
+  ASSERT_TRUE(mp.converged) << mp.message;
+  ASSERT_EQ(mp.excluded.size(), 1u);  // only the no_plateau row 3
+  const fs::path sources = dir_ / "uncertain_sources";
+  fs::remove_all(sources);
+  plot_viscosity_curve(rows, &mp, dir_ / "eta_r_vs_phi_uncertain.png", {"", sources});
+  expect_png(dir_ / "eta_r_vs_phi_uncertain.png");
+  const std::string uncertain = text_of(sources / "uncertain.dat");
+  EXPECT_EQ(uncertain.rfind("0.57 ", 0), 0u) << uncertain;  // row 5 alone
+  EXPECT_EQ(std::count(uncertain.begin(), uncertain.end(), '\n'), 1);
+  EXPECT_EQ(text_of(sources / "points.dat").find("0.57 "), std::string::npos);
+  EXPECT_EQ(text_of(sources / "left_out.dat").rfind("0.53 ", 0), 0u);
+  EXPECT_NE(text_of(sources / "figure.gp").find("pt 4"), std::string::npos);
+  const fs::path friction = dir_ / "mu_vs_J_uncertain_sources";
+  fs::remove_all(friction);
+  plot_friction_law(rows, nullptr, dir_ / "mu_vs_J_uncertain.png", {"", friction});
+  EXPECT_TRUE(fs::exists(friction / "uncertain.dat"));
 }
 
 TEST_F(Plots, KeepsSourcesAndRejectsUnknownExtensions) {

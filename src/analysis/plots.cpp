@@ -18,6 +18,11 @@ constexpr const char* kBlue = "#0072B2";
 constexpr const char* kVermillion = "#D55E00";
 constexpr const char* kGrey = "#555555";
 
+// Rows kept in the fits with an inflated error (error_uncertain): open squares in the data
+// colour, apart from the filled points and from the grey open circles left out of the fit.
+constexpr const char* kUncertainTitle = "error uncertain (inflated s.e.)";
+bool uncertain(const FlowCurveRow& r) { return r.flags.count(QualityFlag::kErrorUncertain) > 0; }
+
 // Shared look: thick border, outward-free ticks, readable key.
 std::string common_style(const PlotOptions& options) {
   std::string s =
@@ -61,7 +66,7 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
   if (fit)
     for (const ExcludedPoint& e : fit->excluded) left_out.insert(e.index);
 
-  std::string used_data, left_data;
+  std::string used_data, uncertain_data, left_data;
   double phi_lo = INFINITY, phi_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const FlowCurveRow& r = rows[i];
@@ -69,13 +74,13 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
     const double e = std::isfinite(r.quantities.eta_r.std_error) ? r.quantities.eta_r.std_error : 0;
     if (!std::isfinite(r.phi) || !std::isfinite(y) || !(y > 0)) continue;  // not on a log axis
     const std::string line = fmt::format("{:.9g} {:.9g} {:.9g}\n", r.phi, y, e);
-    (left_out.count(i) ? left_data : used_data) += line;
+    (left_out.count(i) ? left_data : uncertain(r) ? uncertain_data : used_data) += line;
     phi_lo = std::min(phi_lo, r.phi);
     phi_hi = std::max(phi_hi, r.phi);
     y_lo = std::min(y_lo, y - e > 0 ? y - e : y / 2);
     y_hi = std::max(y_hi, y + e);
   }
-  if (used_data.empty() && left_data.empty())
+  if (used_data.empty() && uncertain_data.empty() && left_data.empty())
     throw std::invalid_argument("no point with a positive, finite eta_r to plot");
 
   const bool with_fit = fit && fit->converged;
@@ -93,6 +98,10 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
     add(fig.data("points.dat", used_data) +
         fmt::format(" using 1:2:3 with yerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
                     "title 'simulation (mean ± s.e.)'", kBlue));
+  if (!uncertain_data.empty())
+    add(fig.data("uncertain.dat", uncertain_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title '{}'", kBlue, kUncertainTitle));
   if (!left_data.empty())
     add(fig.data("left_out.dat", left_data) +
         fmt::format(" using 1:2:3 with yerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
@@ -133,7 +142,7 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
   std::set<std::size_t> left_out;
   if (fit)
     for (const ExcludedPoint& e : fit->friction.excluded) left_out.insert(e.index);
-  std::string used_data, left_data;
+  std::string used_data, uncertain_data, left_data;
   double j_lo = INFINITY, j_hi = -INFINITY;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const RheologyQuantities& q = rows[i].quantities;
@@ -144,11 +153,11 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
     const double je = std::min(finite_or_zero(q.viscous_number.std_error), 0.999 * j);
     const std::string line = fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}\n", j, mu, je,
                                          finite_or_zero(q.mu_m.std_error));
-    (left_out.count(i) ? left_data : used_data) += line;
+    (left_out.count(i) ? left_data : uncertain(rows[i]) ? uncertain_data : used_data) += line;
     j_lo = std::min(j_lo, j);
     j_hi = std::max(j_hi, j);
   }
-  if (used_data.empty() && left_data.empty())
+  if (used_data.empty() && uncertain_data.empty() && left_data.empty())
     throw std::invalid_argument("no point with a positive, finite J to plot");
   const double x_min = j_lo / 2.5, x_max = j_hi * 2.5;
 
@@ -161,6 +170,10 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
     add(fig.data("points.dat", used_data) +
         fmt::format(" using 1:2:3:4 with xyerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
                     "title 'simulation (mean ± s.e.)'", kBlue));
+  if (!uncertain_data.empty())
+    add(fig.data("uncertain.dat", uncertain_data) +
+        fmt::format(" using 1:2:3:4 with xyerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title '{}'", kBlue, kUncertainTitle));
   if (!left_data.empty())
     add(fig.data("left_out.dat", left_data) +
         fmt::format(" using 1:2:3:4 with xyerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
@@ -241,9 +254,13 @@ void plot_strain_series(const std::vector<double>& strain, const std::vector<dou
     extra += fmt::format("set arrow from {0:.9g}, graph 0 to {0:.9g}, graph 0.69 nohead dt 2 "
                          "lw 2 lc rgb '{1}' back\n", ss.cut_strain, kGrey);
   }
-  if (ss.no_plateau) {
+  if (ss.no_plateau || ss.error_uncertain) {
     // Above the graph, two reasons a line, so a long list never runs over data or key.
-    std::string reasons = enhanced_escape(ss.no_plateau_reason);
+    std::string doubts;
+    if (ss.no_plateau) doubts = "no plateau: " + ss.no_plateau_reason;
+    if (ss.error_uncertain)
+      doubts += (doubts.empty() ? "" : "; ") + ("error uncertain: " + ss.error_uncertain_reason);
+    std::string reasons = enhanced_escape(doubts);
     int lines = 1, count = 0;
     for (std::size_t pos = 0; (pos = reasons.find("; ", pos)) != std::string::npos; pos += 2) {
       if (++count % 2 == 0) {
@@ -253,7 +270,7 @@ void plot_strain_series(const std::vector<double>& strain, const std::vector<dou
     }
     // Lines of the 16-point label are ~0.75 character heights of the 22-point default.
     const double reasons_top = 0.75 * lines + 0.1;
-    extra += fmt::format("set label 2 \"no plateau: {}\" at graph 0, graph 1 offset 0, {} left "
+    extra += fmt::format("set label 2 \"{}\" at graph 0, graph 1 offset 0, {} left "
                          "front font ',16' tc rgb '{}'\n", reasons, reasons_top, kVermillion);
     double top = reasons_top + 1.0;
     if (!options.title.empty()) {  // the title moves above the reasons

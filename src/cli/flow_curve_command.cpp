@@ -177,6 +177,8 @@ Selection select_points(const ResultsStore& store, const FlowCurveArgs& args) {
     s.curve_key_of[run.point_hash] = flow_curve_key(point_json);
     if (const auto analysis_json = text_at(row, 7)) {
       run.run = run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
+      // A store written before error_uncertain existed reads as today's (stored_analysis.h).
+      run.flags = stored_run_flags(run.flags, *analysis_json);
     } else {  // no analysis record: eta_r alone
       run.run.quantities = {};
       for (auto* q : {&run.run.quantities.pressure, &run.run.quantities.eta_n,
@@ -185,8 +187,9 @@ Selection select_points(const ResultsStore& store, const FlowCurveArgs& args) {
         *q = {kNaN, kNaN};
       run.run.quantities.eta_r = {number_at(row, 8), number_at(row, 9)};
     }
-    run.run.steady_state.no_plateau =
-        run.run.steady_state.no_plateau || run.flags.count(analysis::QualityFlag::kNoPlateau);
+    run.run.steady_state.no_plateau = run.flags.count(analysis::QualityFlag::kNoPlateau) > 0;
+    run.run.steady_state.error_uncertain =
+        run.flags.count(analysis::QualityFlag::kErrorUncertain) > 0;
     s.runs.push_back(std::move(run));
   }
   return s;
@@ -333,12 +336,42 @@ std::string rows_table(const std::vector<FlowCurvePoint>& points) {
   for (const auto& p : points) {
     const auto& q = p.row.quantities;
     const std::string flags = analysis::to_string(p.row.flags);
+    // "2 of 3": a replica with a biased mean was left out of this row's mean (notes below).
+    const std::string replicas =
+        p.left_out.empty() ? std::to_string(p.row.n_replicas)
+                           : fmt::format("{} of {}", p.row.n_replicas, p.point_hashes.size());
     table.push_back({fmt::format("{:.4g}", p.row.phi), with_error(q.eta_r), with_error(q.mu_m),
                      with_error(q.viscous_number), with_error(q.n1), with_error(q.n2),
-                     with_error(q.pressure), std::to_string(p.row.n_replicas),
-                     flags.empty() ? "-" : flags, p.row.point});
+                     with_error(q.pressure), replicas, flags.empty() ? "-" : flags,
+                     p.row.point});
   }
   return aligned(table, {false, false, false, false, false, false, false, false, true, true});
+}
+
+// Under the table: which replicas a row left out or took with an inflated error, and what
+// the two steady-state flags mean when they appear.
+std::string rows_notes(const std::vector<FlowCurvePoint>& points) {
+  std::string out;
+  bool biased = false, uncertain = false;
+  for (const auto& p : points) {
+    for (const auto& l : p.left_out) {
+      out += fmt::format("note: phi = {:.4g}: replica {} left out of the mean: {}\n", p.row.phi,
+                         l.point_hash, l.reason);
+    }
+    for (const auto& i : p.inflated) {
+      out += fmt::format("note: phi = {:.4g}: replica {}: error x {:.3g}, {}\n", p.row.phi,
+                         i.point_hash, i.factor, i.reason);
+    }
+    biased = biased || p.row.flags.count(analysis::QualityFlag::kNoPlateau);
+    uncertain = uncertain || p.row.flags.count(analysis::QualityFlag::kErrorUncertain);
+  }
+  if (biased)
+    out += "flag no_plateau: the mean is not a steady-state value (transient, drift, too short); "
+           "left out of fits\n";
+  if (uncertain)
+    out += "flag error_uncertain: the mean is a steady-state value, its error a lower bound; "
+           "fitted with the inflated error (docs/analysis.md)\n";
+  return out;
 }
 
 std::string point_label(const FlowCurvePoint& p) {
@@ -382,7 +415,8 @@ std::string fit_report(const Fit& fit, const std::vector<FlowCurvePoint>& points
   }
   if (r.converged && args.include_flagged) {
     std::size_t flagged_used = 0;
-    for (std::size_t i : r.used) flagged_used += !points[i].row.flags.empty();
+    for (std::size_t i : r.used)
+      flagged_used += !analysis::fit_exclusion_flags(points[i].row.flags).empty();
     if (flagged_used > 0) {
       out += fmt::format("  {} flagged point(s) included (--include-flagged): read the "
                          "result with care\n", flagged_used);
@@ -405,6 +439,14 @@ nlohmann::json output_json(const std::vector<FlowCurvePoint>& points,
     const auto& q = p.row.quantities;
     nlohmann::json flags = nlohmann::json::array();
     for (auto f : p.row.flags) flags.push_back(analysis::to_string(f));
+    nlohmann::json left_out = nlohmann::json::array(), inflated = nlohmann::json::array();
+    for (const auto& l : p.left_out)
+      left_out.push_back({{"point", l.point_hash}, {"reason", l.reason}});
+    for (const auto& i : p.inflated) {
+      inflated.push_back({{"point", i.point_hash},
+                          {"error_factor", number_json(i.factor)},
+                          {"reason", i.reason}});
+    }
     rows.push_back({{"point", p.row.point},
                     {"points", p.point_hashes},
                     {"phi", p.row.phi},
@@ -417,7 +459,9 @@ nlohmann::json output_json(const std::vector<FlowCurvePoint>& points,
                     {"mu_m", value_json(q.mu_m)},
                     {"J", value_json(q.viscous_number)},
                     {"pressure", value_json(q.pressure)},
-                    {"flags", flags}});
+                    {"flags", flags},
+                    {"left_out", left_out},
+                    {"inflated", inflated}});
   }
   nlohmann::json fit_list = nlohmann::json::array();
   for (const Fit& fit : fits) {
@@ -538,6 +582,7 @@ int flow_curve_command(const FlowCurveArgs& args) {
     fmt::print("flow curve of {}: {} point(s), {} run(s); eta_r, N1, N2 scaled by eta_f "
                "gdot, P in LAMMPS units, errors are 1 standard error\n\n{}",
                scope, points.size(), selection.runs.size(), rows_table(points));
+    fmt::print("{}", rows_notes(points));
   }
   for (const auto& w : warnings) fmt::print("warning: {}\n", w);
   for (const Fit& fit : fits) fmt::print("\n{}", fit_report(fit, points, args));

@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
   flow_cmd->add_option("--csv", flow.csv, "write the table as CSV");
   flow_cmd->add_flag("--json", flow.json, "print JSON instead of a table");
   flow_cmd->add_flag("--include-flagged", flow.include_flagged,
-                     "fit flagged points too");
+                     "fit flagged points too (error_uncertain points are fitted anyway, "
+                     "with inflated errors)");
 
   SeriesArgs series;
   auto* series_cmd = app.add_subcommand("series", "eta_r against strain for one point");

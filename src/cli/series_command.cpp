@@ -124,8 +124,9 @@ int series_command(const SeriesArgs& args) {
              ss.correlation_strain);
   fmt::print("drift after the cut: d eta_r / d strain = {}\n",
              analysis::format_with_error(ss.trend_slope, ss.trend_slope_error));
-  fmt::print("flags: {}{}\n", flags.empty() ? "none" : flags,
-             ss.no_plateau ? " (no plateau: " + ss.no_plateau_reason + ")" : "");
+  fmt::print("flags: {}{}{}\n", flags.empty() ? "none" : flags,
+             ss.no_plateau ? " (no plateau: " + ss.no_plateau_reason + ")" : "",
+             ss.error_uncertain ? " (error uncertain: " + ss.error_uncertain_reason + ")" : "");
   if (!stored.rows.empty()) {
     const double stored_eta = number_at(stored.rows.front(), 1);
     if (std::isfinite(stored_eta) && std::abs(stored_eta - ss.mean) > 1e-9 * std::abs(ss.mean)) {
