@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "store/read_only_open.h"
 #include "store/sqlite_connection.h"
 
 namespace fs = std::filesystem;
@@ -37,8 +38,8 @@ std::vector<std::string> done_point_hashes(const std::string& path) {
   std::vector<std::string> hashes;
   std::error_code ec;
   if (!fs::exists(path, ec)) return hashes;
-  sqlite::Connection db(path, SQLITE_OPEN_READONLY);
-  sqlite3_busy_timeout(db.handle(), 30000);
+  const auto connection = open_read_only_connection(path);
+  sqlite::Connection& db = *connection;
   if (db.scalar_int("PRAGMA user_version") == 0) return hashes;
   auto statement = db.prepare("SELECT DISTINCT point_hash FROM runs WHERE status = 'done'");
   while (statement.step()) hashes.push_back(statement.column_text(0));

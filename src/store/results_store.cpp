@@ -7,6 +7,7 @@
 
 #include "spec/input_error.h"
 #include "store/db_path.h"
+#include "store/read_only_open.h"
 #include "store/read_only_query.h"
 #include "store/schema.h"
 #include "store/sqlite_connection.h"
@@ -60,11 +61,8 @@ std::string describe(const RunOwner& owner) {
 }  // namespace
 
 struct ResultsStore::Impl {
-  Impl(std::string path_in, int flags, bool read_only_in)
-      : path(std::move(path_in)), read_only(read_only_in),
-        connection(std::make_unique<sqlite::Connection>(path, flags)), db(*connection) {}
-  Impl(std::string path_in, std::unique_ptr<sqlite::Connection> open)
-      : path(std::move(path_in)), read_only(false), connection(std::move(open)),
+  Impl(std::string path_in, std::unique_ptr<sqlite::Connection> open, bool read_only_in)
+      : path(std::move(path_in)), read_only(read_only_in), connection(std::move(open)),
         db(*connection) {}
 
   void require_writable(const char* call) const {
@@ -119,7 +117,8 @@ ResultsStore ResultsStore::open_private_copy(const std::string& path) {
 }
 
 ResultsStore ResultsStore::open_writable(const std::string& path, bool private_copy) {
-  return ResultsStore(std::make_unique<Impl>(path, open_store_connection(path, private_copy)));
+  return ResultsStore(
+      std::make_unique<Impl>(path, open_store_connection(path, private_copy), false));
 }
 
 std::unique_ptr<sqlite::Connection> open_store_connection(const std::string& path,
@@ -129,18 +128,23 @@ std::unique_ptr<sqlite::Connection> open_store_connection(const std::string& pat
     auto connection = std::make_unique<sqlite::Connection>(
         path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
     sqlite::Connection& db = *connection;
+    // Before anything reads: another process may be creating or migrating the same file.
     sqlite3_busy_timeout(db.handle(), kBusyTimeoutMs);
+    // sqlite opens a file it may not write read-only, without saying so.
+    if (sqlite3_db_readonly(db.handle(), "main") == 1) {
+      throw InputError("--db", path, "cannot be written (a read-only file or file system)");
+    }
     check_compatible(db);  // before anything writes to a file that may not be ours
     if (private_copy) {
-      db.prepare("PRAGMA journal_mode = MEMORY").run();
+      sqlite::set_journal_mode(db, "MEMORY", kBusyTimeoutMs);
       db.exec("PRAGMA synchronous = OFF; PRAGMA foreign_keys = ON");
     } else {
       // WAL: readers (status, query) never block the orchestrator. NORMAL sync in WAL
       // mode survives a killed process; only a power loss can drop the last commits.
-      db.prepare("PRAGMA journal_mode = WAL").run();
+      sqlite::set_journal_mode(db, "WAL", kBusyTimeoutMs);
       db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
     }
-    migrate(db);
+    migrate(db);  // checks again and migrates under the write lock
     return connection;
   } catch (const IncompatibleDatabase& e) {
     throw InputError("--db", path, e.what());
@@ -151,15 +155,12 @@ std::unique_ptr<sqlite::Connection> open_store_connection(const std::string& pat
 }
 
 ResultsStore ResultsStore::open_read_only(const std::string& path) {
-  check_existing_db_path(path);
   try {
-    auto impl = std::make_unique<Impl>(path, SQLITE_OPEN_READONLY, true);
-    sqlite3_busy_timeout(impl->db.handle(), kBusyTimeoutMs);
+    auto impl = std::make_unique<Impl>(path, open_read_only_connection(path), true);
     check_compatible(impl->db);
     if (impl->db.scalar_int("PRAGMA user_version") == 0) {
       throw InputError("--db", path, "empty database: no campaign was run into it");
     }
-    impl->db.exec("PRAGMA query_only = 1");
     return ResultsStore(std::move(impl));
   } catch (const IncompatibleDatabase& e) {
     throw InputError("--db", path, e.what());

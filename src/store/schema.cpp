@@ -1,5 +1,8 @@
 #include "store/schema.h"
 
+#include <sqlite3.h>
+
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -240,6 +243,11 @@ const std::vector<Migration>& schema_migrations() {
 int latest_schema_version() { return schema_migrations().back().version; }
 
 std::int64_t check_compatible(sqlite::Connection& db, const std::string& schema) {
+  // The version and the tables must be read from one commit: another process may create
+  // the file between two reads (user_version 0, then its tables: "not a rheo-campaign
+  // database"). Inside a caller's transaction its snapshot (or lock) already holds.
+  std::optional<sqlite::Transaction> snapshot;
+  if (sqlite3_get_autocommit(db.handle())) snapshot.emplace(db, sqlite::Transaction::Kind::read);
   const auto version = pragma_int(db, "user_version", schema);
   if (version > latest_schema_version()) {
     throw IncompatibleDatabase("database schema version " + std::to_string(version) +
@@ -256,6 +264,7 @@ std::int64_t check_compatible(sqlite::Connection& db, const std::string& schema)
     throw IncompatibleDatabase("not a rheo-campaign database (it has tables but no schema "
                                "version)");
   }
+  if (snapshot) snapshot->commit();
   return version;
 }
 

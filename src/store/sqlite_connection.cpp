@@ -2,7 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace rheo::sqlite {
 namespace {
@@ -157,8 +160,8 @@ std::int64_t Connection::scalar_int(std::string_view sql) {
   return statement.column_int(0);
 }
 
-Transaction::Transaction(Connection& connection) : connection_(connection) {
-  connection_.exec("BEGIN IMMEDIATE");
+Transaction::Transaction(Connection& connection, Kind kind) : connection_(connection) {
+  connection_.exec(kind == Kind::write ? "BEGIN IMMEDIATE" : "BEGIN DEFERRED");
 }
 
 Transaction::~Transaction() {
@@ -170,6 +173,25 @@ Transaction::~Transaction() {
 void Transaction::commit() {
   connection_.exec("COMMIT");
   open_ = false;
+}
+
+std::string set_journal_mode(Connection& connection, std::string_view mode, int timeout_ms) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  auto pause = std::chrono::milliseconds(1);
+  const std::string sql = "PRAGMA journal_mode = " + std::string(mode);
+  for (;;) {
+    try {
+      Statement statement = connection.prepare(sql);
+      const std::string reported = statement.step() ? statement.column_text(0) : "";
+      statement.run();
+      return reported;
+    } catch (const SqliteError& e) {
+      if ((e.code() & 0xff) != SQLITE_BUSY || Clock::now() + pause > deadline) throw;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  }
 }
 
 }  // namespace rheo::sqlite

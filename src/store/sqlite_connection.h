@@ -96,10 +96,12 @@ class Connection {
 };
 
 // BEGIN IMMEDIATE (takes the write lock up front, so busy waits happen here and not in the
-// middle) ... commit(); destroyed without commit() rolls back.
+// middle) ... commit(); destroyed without commit() rolls back. `read`: BEGIN DEFERRED, for
+// several reads of one snapshot (they would otherwise each see the latest commit).
 class Transaction {
  public:
-  explicit Transaction(Connection& connection);
+  enum class Kind { write, read };
+  explicit Transaction(Connection& connection, Kind kind = Kind::write);
   ~Transaction();
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;
@@ -109,5 +111,11 @@ class Transaction {
   Connection& connection_;
   bool open_ = true;
 };
+
+// PRAGMA journal_mode = MODE, retried while the file is busy for up to timeout_ms. Leaving
+// or entering WAL mode upgrades a read lock to an exclusive one, and sqlite answers
+// SQLITE_BUSY at once there instead of calling the busy handler (two processes opening a
+// new file at once). Returns the mode sqlite reports.
+std::string set_journal_mode(Connection& connection, std::string_view mode, int timeout_ms);
 
 }  // namespace rheo::sqlite
