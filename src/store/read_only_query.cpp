@@ -2,18 +2,22 @@
 
 #include <sqlite3.h>
 
+#include <fmt/format.h>
+
+#include <chrono>
 #include <cctype>
 #include <memory>
 #include <set>
+#include <utility>
+#include <variant>
 
 #include "spec/input_error.h"
 #include "store/db_path.h"
+#include "store/read_only_open.h"
 #include "store/sqlite_connection.h"
 
 namespace rheo {
 namespace {
-
-constexpr int kBusyTimeoutMs = 30000;
 
 struct StatementDeleter {
   void operator()(sqlite3_stmt* stmt) const { sqlite3_finalize(stmt); }
@@ -24,6 +28,91 @@ using StatementPtr = std::unique_ptr<sqlite3_stmt, StatementDeleter>;
 struct Refusal {
   std::string reason;
 };
+
+// The SQL functions a query may call: SQLite's core, date, math, aggregate, window and
+// JSON functions. Not: fts3_tokenizer (reads and registers raw pointers), load_extension,
+// and anything unknown.
+bool allowed_function(std::string_view name) {
+  static const std::set<std::string, std::less<>> names = {
+      // core scalar
+      "abs", "char", "coalesce", "concat", "concat_ws", "format", "glob", "hex", "ifnull",
+      "iif", "instr", "length", "like", "likelihood", "likely", "lower", "ltrim", "max",
+      "min", "nullif", "octet_length", "printf", "quote", "random", "randomblob", "replace",
+      "round", "rtrim", "sign", "soundex", "sqlite_version", "substr", "substring", "trim",
+      "typeof", "unhex", "unicode", "unlikely", "upper", "zeroblob",
+      // date and time
+      "date", "time", "datetime", "julianday", "strftime", "unixepoch", "timediff",
+      // math
+      "acos", "acosh", "asin", "asinh", "atan", "atan2", "atanh", "ceil", "ceiling", "cos",
+      "cosh", "degrees", "exp", "floor", "ln", "log", "log10", "log2", "mod", "pi", "pow",
+      "power", "radians", "sin", "sinh", "sqrt", "tan", "tanh", "trunc",
+      // aggregate
+      "avg", "count", "group_concat", "string_agg", "sum", "total",
+      // window
+      "row_number", "rank", "dense_rank", "percent_rank", "cume_dist", "ntile", "lag",
+      "lead", "first_value", "last_value", "nth_value",
+      // JSON (-> and ->> are functions too)
+      "json", "json_array", "json_array_length", "json_extract", "json_insert",
+      "json_object", "json_patch", "json_remove", "json_replace", "json_set", "json_type",
+      "json_valid", "json_quote", "json_group_array", "json_group_object", "->", "->>"};
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return names.count(lower) > 0;
+}
+
+// sqlite3_limit of a user statement: far above what a query of a results database needs,
+// far below what exhausts memory or time. kMaxLength bounds every string, blob and row
+// (zeroblob(1e9) is refused), above the largest stored value (a spec is at most 16 MiB).
+constexpr int kMaxLength = 32 << 20;
+constexpr int kMaxSqlLength = 1 << 20;
+constexpr std::pair<int, int> kLimits[] = {
+    {SQLITE_LIMIT_LENGTH, kMaxLength},
+    {SQLITE_LIMIT_SQL_LENGTH, kMaxSqlLength},
+    {SQLITE_LIMIT_COLUMN, 500},
+    {SQLITE_LIMIT_EXPR_DEPTH, 200},
+    {SQLITE_LIMIT_COMPOUND_SELECT, 100},
+    {SQLITE_LIMIT_VDBE_OP, 1000000},
+    {SQLITE_LIMIT_FUNCTION_ARG, 100},
+    {SQLITE_LIMIT_ATTACHED, 0},
+    {SQLITE_LIMIT_LIKE_PATTERN_LENGTH, 10000},
+    {SQLITE_LIMIT_VARIABLE_NUMBER, 0},
+    {SQLITE_LIMIT_TRIGGER_DEPTH, 1},
+    {SQLITE_LIMIT_WORKER_THREADS, 0},
+};
+// The rows of a result are kept in memory (and formatted once more): their text and blob
+// bytes, plus 16 per value, may reach this.
+constexpr std::size_t kMaxResultBytes = std::size_t{1} << 30;
+
+// The progress handler: after the deadline, sqlite stops the statement (SQLITE_INTERRUPT).
+struct Deadline {
+  std::chrono::steady_clock::time_point at;
+  bool passed = false;
+};
+
+int past_deadline(void* data) {
+  auto* deadline = static_cast<Deadline*>(data);
+  deadline->passed = std::chrono::steady_clock::now() > deadline->at;
+  return deadline->passed ? 1 : 0;
+}
+
+// The connection options a user statement runs under (docs/store.md, "query is read-only").
+void harden(sqlite3* db) {
+  const std::pair<int, int> options[] = {
+      {SQLITE_DBCONFIG_ENABLE_FTS3_TOKENIZER, 0},
+      {SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 0},
+      {SQLITE_DBCONFIG_DEFENSIVE, 1},
+      {SQLITE_DBCONFIG_TRUSTED_SCHEMA, 0},
+      {SQLITE_DBCONFIG_ENABLE_TRIGGER, 0},
+  };
+  for (const auto& [option, value] : options) {
+    int now = -1;
+    if (sqlite3_db_config(db, option, value, &now) != SQLITE_OK || now != value) {
+      throw sqlite::SqliteError(SQLITE_ERROR, "sqlite: cannot set connection option " +
+                                                  std::to_string(option) + " for a query");
+    }
+  }
+  for (const auto& [limit, value] : kLimits) sqlite3_limit(db, limit, value);
+}
 
 std::string action_name(int action) {
   switch (action) {
@@ -59,9 +148,12 @@ int authorize(void* data, int action, const char* arg1, const char* arg2, const 
   switch (action) {
     case SQLITE_SELECT:
     case SQLITE_READ:
-    case SQLITE_FUNCTION:
     case SQLITE_RECURSIVE:
       return SQLITE_OK;
+    case SQLITE_FUNCTION:  // arg2: the function's name
+      if (arg2 && allowed_function(arg2)) return SQLITE_OK;
+      refusal->reason = std::string("the function ") + (arg2 ? arg2 : "?");
+      return SQLITE_DENY;
     case SQLITE_INSERT:
     case SQLITE_UPDATE:
     case SQLITE_DELETE:
@@ -119,7 +211,8 @@ QueryValue column_value(sqlite3_stmt* stmt, int column) {
 
 }  // namespace
 
-QueryResult run_read_only_query(const std::string& db_path, std::string_view sql) {
+QueryResult run_read_only_query(const std::string& db_path, std::string_view sql,
+                                double time_limit_seconds) {
   const std::string statement(sql);
   const auto refuse = [&](const std::string& why) {
     return InputError("--sql", statement, "query is read-only: " + why + " is not allowed");
@@ -127,11 +220,17 @@ QueryResult run_read_only_query(const std::string& db_path, std::string_view sql
   if (only_space_or_semicolons(sql)) throw InputError("--sql", statement, "empty statement");
   check_existing_db_path(db_path);
 
+  if (sql.size() > static_cast<std::size_t>(kMaxSqlLength)) {
+    throw InputError("--sql", statement.substr(0, 80) + "...",
+                     "longer than " + std::to_string(kMaxSqlLength) + " bytes");
+  }
+
   // Three locks: the file is opened read-only, query_only refuses writes, and the
-  // authorizer refuses what those two let through (ATTACH, PRAGMA assignments).
-  sqlite::Connection db(db_path, SQLITE_OPEN_READONLY);
-  sqlite3_busy_timeout(db.handle(), kBusyTimeoutMs);
-  db.exec("PRAGMA query_only = 1");
+  // authorizer refuses what those two let through (ATTACH, PRAGMA assignments, functions
+  // outside the list). Then limits on sizes and time.
+  const auto connection = open_read_only_connection(db_path);
+  sqlite::Connection& db = *connection;
+  harden(db.handle());
   Refusal refusal;
   sqlite3_set_authorizer(db.handle(), authorize, &refusal);
 
@@ -155,16 +254,37 @@ QueryResult run_read_only_query(const std::string& db_path, std::string_view sql
   }
   if (!sqlite3_stmt_readonly(stmt.get())) throw refuse("a statement that writes");
 
+  Deadline deadline{std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(time_limit_seconds))};
+  sqlite3_progress_handler(db.handle(), 1000, past_deadline, &deadline);
+
   QueryResult result;
   const int columns = sqlite3_column_count(stmt.get());
   for (int c = 0; c < columns; ++c) result.columns.push_back(sqlite3_column_name(stmt.get(), c));
+  std::size_t result_bytes = 0;
   while ((rc = sqlite3_step(stmt.get())) == SQLITE_ROW) {
     std::vector<QueryValue> row;
     row.reserve(columns);
-    for (int c = 0; c < columns; ++c) row.push_back(column_value(stmt.get(), c));
+    for (int c = 0; c < columns; ++c) {
+      row.push_back(column_value(stmt.get(), c));
+      const auto* text = std::get_if<std::string>(&row.back());
+      result_bytes += 16 + (text ? text->size() : 0);
+    }
     result.rows.push_back(std::move(row));
+    if (result_bytes > kMaxResultBytes) {
+      throw InputError("--sql", statement,
+                       "the result is larger than " + std::to_string(kMaxResultBytes >> 20) +
+                           " MiB (" + std::to_string(result.rows.size()) +
+                           " rows so far): select fewer rows or columns");
+    }
   }
   if (rc != SQLITE_DONE) {
+    if (deadline.passed) {
+      throw InputError("--sql", statement,
+                       fmt::format("stopped after {:g} s, the time limit of a query", 
+                                   time_limit_seconds));
+    }
     const std::string message = sqlite3_errmsg(db.handle());
     if (transient(rc)) throw sqlite::SqliteError(rc, "sqlite: query failed: " + message);
     throw InputError("--sql", statement, message);
