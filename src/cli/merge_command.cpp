@@ -3,6 +3,9 @@
 // idempotent (docs/scaling.md).
 #include <fmt/format.h>
 
+#include <string>
+#include <vector>
+
 #include "cli/commands.h"
 #include "scale/merge.h"
 #include "scale/task_store.h"
@@ -20,8 +23,16 @@ int merge_command(const MergeArgs& args) {
   }
   MergeCounts total;
   TaskStoreMerger merger(args.db_path);
+  std::vector<std::string> not_merged;
   for (const auto& file : files) {
-    const MergeCounts c = merger.merge(file);
+    MergeCounts c;
+    try {
+      c = merger.merge(file);
+    } catch (const std::exception& e) {  // one transaction per file: nothing of it is copied
+      fmt::print(stderr, "merge: {}: not merged: {}\n", file, e.what());
+      not_merged.push_back(file);
+      continue;
+    }
     fmt::print("merge: {}: {} done and {} failed runs copied, {} merged before, {} of points "
                "done already, {} still running\n",
                file, c.done_copied, c.failed_copied, c.already_merged, c.skipped_done,
@@ -33,8 +44,14 @@ int merge_command(const MergeArgs& args) {
     total.not_finished += c.not_finished;
   }
   fmt::print("merge: {} task databases into {}: {} done and {} failed runs copied\n",
-             files.size(), args.db_path, total.done_copied, total.failed_copied);
-  return 0;
+             files.size() - not_merged.size(), args.db_path, total.done_copied,
+             total.failed_copied);
+  if (not_merged.empty()) return 0;
+  // The others are merged; exit 1 so that a script sees the ones that are not.
+  fmt::print(stderr, "merge: {} task database(s) not merged:", not_merged.size());
+  for (const auto& file : not_merged) fmt::print(stderr, " {}", file);
+  fmt::print(stderr, "\n");
+  return 1;
 }
 
 }  // namespace rheo::cli

@@ -26,7 +26,8 @@ int status_command(const StatusArgs& args) {
   if (!main_exists && task_files.empty()) check_existing_db_path(args.db_path);
   std::optional<ResultsStore> store;
   if (main_exists) store = ResultsStore::open_read_only(args.db_path);
-  const auto points = collect_points(args.db_path, args.stale_minutes);
+  std::vector<UnreadableStore> unreadable;
+  const auto points = collect_points(args.db_path, args.stale_minutes, &unreadable);
 
   QueryResult table;
   table.columns = {"campaign", "points", "pending", "running", "stale", "done", "failed"};
@@ -67,13 +68,19 @@ int status_command(const StatusArgs& args) {
     for (char c : args.campaign) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
     campaign_filter = " AND campaign = '" + quoted + "'";
   }
-  if (!store) return 0;
-  const auto flagged = store->query(
-      "SELECT campaign, point_hash, phi, eta_r, quality_flags FROM results "
-      "WHERE status = 'done' AND quality_flags IS NOT NULL AND quality_flags != ''" +
-      campaign_filter + " ORDER BY campaign, phi");
-  if (!flagged.rows.empty()) fmt::print("\nflagged points:\n{}", format_rows(flagged, "table"));
-  return 0;
+  if (store) {
+    const auto flagged = store->query(
+        "SELECT campaign, point_hash, phi, eta_r, quality_flags FROM results "
+        "WHERE status = 'done' AND quality_flags IS NOT NULL AND quality_flags != ''" +
+        campaign_filter + " ORDER BY campaign, phi");
+    if (!flagged.rows.empty())
+      fmt::print("\nflagged points:\n{}", format_rows(flagged, "table"));
+  }
+  // Their points are missing from the counts above: said last, where it is seen; exit 1.
+  if (unreadable.empty()) return 0;
+  fmt::print("\nunreadable task databases (their points are not counted above):\n");
+  for (const auto& u : unreadable) fmt::print("  {}: {}\n", u.path, u.reason);
+  return 1;
 }
 
 }  // namespace rheo::cli

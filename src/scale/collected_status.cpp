@@ -7,7 +7,9 @@
 #include <map>
 
 #include "scale/task_store.h"
+#include "store/read_only_open.h"
 #include "store/run_owner.h"
+#include "store/schema.h"
 #include "store/sqlite_connection.h"
 
 namespace fs = std::filesystem;
@@ -29,12 +31,14 @@ bool has_column(sqlite::Connection& db, const char* table, const char* column) {
   return statement.step();
 }
 
-void read_file(const std::string& path, double stale_minutes,
-               std::map<std::pair<std::string, std::string>, CollectedPoint>& points,
-               std::vector<std::pair<std::string, std::string>>& order) {
-  sqlite::Connection db(path, SQLITE_OPEN_READONLY);
-  sqlite3_busy_timeout(db.handle(), 30000);
-  if (db.scalar_int("PRAGMA user_version") == 0) return;
+using PointKey = std::pair<std::string, std::string>;  // campaign, point hash
+
+// The points of one file, each with its state there.
+std::vector<CollectedPoint> read_file(const std::string& path, double stale_minutes) {
+  std::vector<CollectedPoint> points;
+  const auto connection = open_read_only_connection(path);
+  sqlite::Connection& db = *connection;
+  if (check_compatible(db) == 0) return points;
   const std::string beat = has_column(db, "runs", "heartbeat_at")
                                ? "COALESCE(r.heartbeat_at, r.started_at)"
                                : "r.started_at";
@@ -83,6 +87,15 @@ void read_file(const std::string& path, double stale_minutes,
                                    owner.pid, owner.host);
       }
     }
+    points.push_back(std::move(point));
+  }
+  return points;
+}
+
+// Adds the points of one file: per point, the best-informed state wins.
+void add_file_points(std::vector<CollectedPoint> file_points,
+                     std::map<PointKey, CollectedPoint>& points, std::vector<PointKey>& order) {
+  for (auto& point : file_points) {
     const auto key = std::make_pair(point.campaign, point.point_hash);
     auto found = points.find(key);
     if (found == points.end()) {
@@ -102,13 +115,23 @@ std::string format_age(double seconds) {
   return fmt::format("{:.1f} h", seconds / 3600);
 }
 
-std::vector<CollectedPoint> collect_points(const std::string& main_db, double stale_minutes) {
-  std::map<std::pair<std::string, std::string>, CollectedPoint> points;
-  std::vector<std::pair<std::string, std::string>> order;
+std::vector<CollectedPoint> collect_points(const std::string& main_db, double stale_minutes,
+                                           std::vector<UnreadableStore>* unreadable) {
+  std::map<PointKey, CollectedPoint> points;
+  std::vector<PointKey> order;
   std::error_code ec;
-  if (fs::exists(main_db, ec)) read_file(main_db, stale_minutes, points, order);
-  for (const auto& file : task_store_files(main_db))
-    read_file(file, stale_minutes, points, order);
+  if (fs::exists(main_db, ec)) add_file_points(read_file(main_db, stale_minutes), points, order);
+  for (const auto& file : task_store_files(main_db)) {
+    std::vector<CollectedPoint> file_points;
+    try {
+      file_points = read_file(file, stale_minutes);
+    } catch (const std::exception& e) {  // sqlite, schema and path errors
+      if (!unreadable) throw;
+      unreadable->push_back({file, e.what()});
+      continue;
+    }
+    add_file_points(std::move(file_points), points, order);
+  }
   std::vector<CollectedPoint> out;
   for (const auto& key : order) out.push_back(points.at(key));
   return out;

@@ -21,9 +21,19 @@ struct CollectedPoint {
   std::optional<double> wall_seconds;  // done runs
 };
 
+// A task database that could not be read (garbage, another application's file, a newer
+// schema): its points are not in the collection.
+struct UnreadableStore {
+  std::string path;
+  std::string reason;
+};
+
 // Reads main_db (if it exists) and every MAIN.tasks/task-*.db. Per point: done in any
 // file beats running, running beats stale, stale beats failed, failed beats pending.
-std::vector<CollectedPoint> collect_points(const std::string& main_db, double stale_minutes);
+// A task database that cannot be read is added to `unreadable` and the others are read;
+// with no `unreadable` list (and for main_db) the error is thrown.
+std::vector<CollectedPoint> collect_points(const std::string& main_db, double stale_minutes,
+                                           std::vector<UnreadableStore>* unreadable = nullptr);
 
 std::string format_age(double seconds);  // "42 s", "3.5 min", "2.1 h"
 
