@@ -118,8 +118,8 @@ int open_at_once(const std::string& path, int children) {
 TEST(ConcurrentCreation, EightProcessesOpenANewFileAtOnceWithoutFailureOrDuplicate) {
   TempDir dir;
   // Each round is a new file; the race (a "database is locked" from PRAGMA journal_mode,
-  // or the schema seen half-way) showed in about one round of three before the fix.
-  for (int round = 0; round < 12; ++round) {
+  // or the schema seen half-way) showed in about one round of ten before the fix.
+  for (int round = 0; round < 40; ++round) {
     const std::string db = dir.file(fmt::format("new-{}.db", round));
     ASSERT_EQ(open_at_once(db, 8), 0) << "round " << round;
     EXPECT_EQ(count(db, "campaigns"), 1);

@@ -62,6 +62,22 @@ grep -q "task-7.db: not merged: .*not a database" "$WORK/merge.out" || fail "mer
   fail "merge did not merge the readable task databases: $(cat "$WORK/merge.out")"
 echo "ok: a garbage task database is reported by status and merge, the others are read"
 
+# ---- a read-only file: run exits 2 naming --db; the readers work ----------------------
+# chattr +i: refused to root as well (a chmod is not), where the file system supports it.
+imm="$WORK/immutable.db"
+cp "$db" "$imm"
+if chattr +i "$imm" 2>/dev/null; then
+  trap 'chattr -i "$imm" 2>/dev/null; rm -rf "$WORK"' EXIT
+  rc=0; out=$("$BIN" run "$WORK/spec.json" --db "$imm" 2>&1) || rc=$?
+  [ "$rc" -eq 2 ] || fail "run on an immutable file: exit $rc: $out"
+  grep -q -- "--db = $imm: the file cannot be written" <<<"$out" || fail "run: $out"
+  "$BIN" status --db "$imm" > /dev/null 2>&1 || fail "status on an immutable file"
+  chattr -i "$imm"
+  echo "ok: run on a read-only file exits 2: $out"
+else
+  echo "SKIP: chattr +i is not supported here: the read-only file case is not tested"
+fi
+
 # ---- a store on read-only media ------------------------------------------------------
 # Root passes permission bits, so a chmod proves nothing for root: a read-only bind mount
 # in a private mount namespace (unshare -m) does. Without one (not root), chmod does.
@@ -83,7 +99,8 @@ out=\$("$BIN" flow-curve --db "$ro/store.db" 2>&1) || fail "flow-curve on read-o
 grep -q "fit not recorded" <<<"\$out" || fail "flow-curve does not say the fit was not recorded: \$out"
 rc=0; out=\$("$BIN" run "$WORK/spec.json" --db "$ro/store.db" 2>&1) || rc=\$?
 [ "\$rc" -eq 2 ] || fail "run on read-only media: exit \$rc: \$out"
-grep -q -- "--db = $ro/store.db" <<<"\$out" || fail "run does not name --db: \$out"
+grep -q -- "--db = $ro/store.db: .*Read-only file system" <<<"\$out" ||
+  fail "run does not name --db and the reason: \$out"
 echo "ok: status, query, series and flow-curve read a read-only store; run exits 2 (\$(head -n1 <<<"\$out"))"
 SH
 if [ "$(id -u)" -eq 0 ] && unshare -m true 2>/dev/null; then
