@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <mutex>
@@ -16,11 +17,18 @@ namespace {
 
 constexpr int kBusyTimeoutMs = 30000;
 
-// Errors of the first read that say the -shm (or -wal) could not be made next to the file.
-bool cannot_make_side_files(const sqlite::SqliteError& e) {
+// Errors of the first read that say the -shm (or -wal) could not be made next to the file,
+// on media where that is so: a file that others may be writing is never read without locks.
+bool cannot_make_side_files(const std::string& path, const sqlite::SqliteError& e) {
   const int primary = e.code() & 0xff;
-  return primary == SQLITE_CANTOPEN || primary == SQLITE_READONLY ||
-         primary == SQLITE_PERM || primary == SQLITE_IOERR;
+  if (primary != SQLITE_CANTOPEN && primary != SQLITE_READONLY && primary != SQLITE_PERM &&
+      primary != SQLITE_IOERR)
+    return false;
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string directory = parent.empty() ? "." : parent.string();
+  if (access(directory.c_str(), W_OK) != 0) return true;  // EROFS for root too
+  const std::string shm = path + "-shm";
+  return access(shm.c_str(), F_OK) == 0 && access(shm.c_str(), W_OK) != 0;
 }
 
 std::unique_ptr<sqlite::Connection> open_and_read(const std::string& name, int flags) {
@@ -73,7 +81,7 @@ std::unique_ptr<sqlite::Connection> open_read_only_connection(const std::string&
   try {
     return open_and_read(path, SQLITE_OPEN_READONLY);
   } catch (const sqlite::SqliteError& e) {
-    if (!cannot_make_side_files(e)) throw;
+    if (!cannot_make_side_files(path, e)) throw;
     std::unique_ptr<sqlite::Connection> db;
     try {
       db = open_and_read(immutable_uri(path), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);

@@ -3,7 +3,8 @@
 // task databases that status and run read). A WAL database needs its -shm file next to it
 // even to be read; on read-only media (a read-only mount or directory) it cannot be
 // created, so the file is opened again as immutable (no locks, no -shm), with a note on
-// stderr saying so.
+// stderr saying so. Only there: where the directory can be written, a writer may be at
+// work, and the first error is thrown.
 #include <memory>
 #include <string>
 
