@@ -52,12 +52,16 @@ target_include_directories(rheo_lammps BEFORE PRIVATE ${LAMMPS_SOURCE_HEADERS})
 target_include_directories(rheo_lammps PUBLIC src)
 target_compile_definitions(rheo_lammps PRIVATE LAMMPS_SMALLBIG)
 target_link_libraries(rheo_lammps PUBLIC LAMMPS::lammps MPI::MPI_CXX)
-# The pair style's loops only: -O3, and no errno or trap semantics for its sqrt and
-# divisions (same results: no -ffast-math, no -march; AVX2 or AVX-512 is chosen at run
-# time). No FMA contraction by the compiler: the fused multiply-adds are written out
-# (lubrication_resistance.h), so every path rounds at the same places. The same for the
-# test that compares the paths bit for bit.
+# The pair style: no FMA contraction by the compiler in the reference loops
+# (pair_lubricate_bmpoly.cpp), their vector variants (pair_lubricate_bmpoly_simd.cpp) and
+# the test that compares them bit for bit: the fused multiply-adds are written out
+# (simd_lanes.h), so every path rounds at the same places. The vector loops also get
+# -O3 and no errno or trap semantics for their sqrt and divisions (same results: no
+# -ffast-math, no -march; their functions carry their own AVX2 or AVX-512 target
+# attributes, and the variant is chosen at run time).
 set_source_files_properties(src/lammps/pair_lubricate_bmpoly.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/lammps/pair_lubricate_bmpoly_simd.cpp PROPERTIES
     COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 set_source_files_properties(tests/test_lubrication_resistance.cpp PROPERTIES
     COMPILE_OPTIONS "-ffp-contract=off")

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "lammps/imposed_flow.h"
+#include "lammps/lubrication_resistance.h"
 
 namespace {
 using namespace rheo::lubrication;

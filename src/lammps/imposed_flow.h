@@ -2,7 +2,7 @@
 // The affine flow imposed by a deforming periodic box: u_inf(x) = Gamma (x - x_lo) + u_lo,
 // with Gamma = Hdot H^-1 the velocity gradient, E_inf = sym(Gamma) and
 // omega_inf = (1/2) curl u_inf. Pure: built from the box matrices, no LAMMPS types.
-#include "lammps/lubrication_resistance.h"
+#include "lammps/vec3.h"
 
 namespace rheo::lubrication {
 

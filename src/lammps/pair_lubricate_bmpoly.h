@@ -8,7 +8,10 @@
 
    Gaps h_min, h_cut are surface gaps in distance units. The physics lives in
    lubrication_resistance.h; this class gathers pairs, applies loads and tallies the
-   virial. Registered at run time by rheo::register_styles().
+   virial. It is the reference: plain loops over the close pairs (close_pairs) and the
+   atoms (drag_atoms). pair_lubricate_bmpoly_simd.h derives the vector variants, which
+   do the same in four or eight lanes; create_pair_lubricate_bmpoly there chooses one per
+   CPU, and rheo::register_styles() registers it at run time.
 ------------------------------------------------------------------------- */
 
 #ifndef RHEO_PAIR_LUBRICATE_BMPOLY_H
@@ -33,8 +36,6 @@ class PairLubricateBmpoly : public Pair {
   double init_one(int, int) override;
   void setup() override;
 
-  static Pair *creator(class LAMMPS *lmp) { return new PairLubricateBmpoly(lmp); }
-
  protected:
   rheo::lubrication::Settings lub_;
   bool drag_on_ = true;      // flagfld: one-body Stokes drag and its stresslet
@@ -50,12 +51,6 @@ class PairLubricateBmpoly : public Pair {
   std::vector<double> type_radius_;
   std::vector<rheo::lubrication::PairPrefactors> type_prefactors_;
   std::vector<double> type_reach_sq_;
-  // The same per type pair k, as the vector loops' groups of one type pair read them:
-  // the ten prefactors and then reach_sq, each repeated splat_width times, from
-  // type_splat_[(k * splat_fields + field) * splat_width] (a load of as many lanes,
-  // which the products take as a memory operand, instead of a load and a broadcast).
-  static constexpr int splat_fields = 11, splat_width = 8;
-  std::vector<double> type_splat_;
 
   // Candidate pairs: the listed pairs within reach + inner_skin_ (per type pair:
   // type_candidate_sq_) when they were gathered. Valid until LAMMPS rebuilds its lists or
@@ -79,8 +74,8 @@ class PairLubricateBmpoly : public Pair {
   // k of the close list's padding (see build_close_list): no type 0, so reach 0.
   static constexpr int padding = 0;
   // Sorted by k at the gathering (own-prefactor pairs last, from tabulated_candidates_
-  // on), so that the close pairs come in runs of one type pair: four pairs of a run share
-  // their prefactors, read from type_splat_ instead of gathered lane by lane.
+  // on), so that the close pairs come in runs of one type pair: the vector loops' groups
+  // within a run share their prefactors instead of gathering them lane by lane.
   std::vector<Candidate> candidates_;
   int tabulated_candidates_ = 0;
   // Close list: the tabulated candidates within reach + close_margin_ (per type pair:
@@ -90,10 +85,11 @@ class PairLubricateBmpoly : public Pair {
   // each step's close-pair loop tests reach itself, and pairs out of reach get zero loads.
   // D <= D' + moved_at_close_build_ (the bound on the displacements since the gathering
   // when the list was built), so the displacement measured each step is D' only.
-  // nclose_ includes the padding to whole vector groups (type pair `padding`, see
-  // build_close_list).
+  // nclose_ includes the padding to whole groups of close_list_lanes_ (type pair
+  // `padding`, see build_close_list).
   std::vector<Candidate> close_;
   int nclose_ = 0;
+  int close_list_lanes_ = 1;    // pairs per group of the widest vector loop (subclasses)
   std::vector<double> type_candidate_sq_, type_close_sq_;
   std::vector<double> x_at_gathering_;    // owned atoms' positions, 3 per atom
   std::vector<double> x_at_close_build_;    // the same at the close list's build
@@ -122,43 +118,14 @@ class PairLubricateBmpoly : public Pair {
   void allocate();
   void build_close_list();
   void compute_pair_terms(bool rebuild_close);
-  // What the close-pair loops read and write, taken once per call rather than from the
-  // members in every group: with no energy or virial to tally (tally = false) the loops
-  // call nothing, and these stay in registers.
-  struct CloseArrays {
-    const Candidate *close;
-    const rheo::lubrication::PairPrefactors *prefactors;
-    const double *reach_sq;
-    const double *splat;    // type_splat_
-    const double *x, *v, *omega;
-    double *f, *torque;
-    rheo::lubrication::Settings settings;
-  };
-  CloseArrays close_arrays() const;
-  template <class R, bool one_type_pair, bool tally> void close_pair_loads(const CloseArrays &a, int c);
-  // close_pair_loads in three parts: the geometry (square root, 1/r), false if no lane is
-  // within reach; the resistances (1/h, log), zero for lanes out of reach; then the loads.
-  // The vector loops run each of the first two over a block of pairs before the next, so
-  // that the dependency chains of different pairs overlap.
-  template <class R> struct CloseStage {
-    rheo::lubrication::PairResistanceT<R> resistance;
-    rheo::lubrication::Vec3T<R> n;
-    R gap;
-    R within;    // vector lanes: all bits set where within reach
-  };
-  template <class R, bool one_type_pair>
-  bool close_pair_geometry(const CloseArrays &a, int c, CloseStage<R> &s) const;
-  template <class R, bool one_type_pair>
-  void close_pair_resistances(const CloseArrays &a, int c, CloseStage<R> &s) const;
-  // tally: energy (contact statistics) or virial asked for on this step.
-  template <class R, bool tally> void close_pair_apply(const CloseArrays &a, int c, const CloseStage<R> &s);
-  template <class R, bool tally> int close_pairs_in_blocks(int c0, int nclose);
-  int close_pair_loads_avx2(int c0, int nclose);
-  int close_pair_loads_avx512(int nclose);
-  int filter_avx2(int &nclose, const double *reach_sq);
+  // The reference loop over close_[c0, nclose_), one pair at a time.
+  void close_pairs(int c0);
+  // A pair whose radii are not its types' (changed during a run): its own prefactors.
   void own_radii_pair_loads(const Candidate &c);
-  bool use_avx2_ = false;    // the CPU has AVX2 and FMA (set at init)
-  bool use_avx512_ = false;    // and AVX-512 F, DQ, VL
+  // The loads of one pair (i, j) within reach (rsq: |x_j - x_i|^2 < reach^2), with j's
+  // loads to jw (-1: none here): the reference loop's body.
+  void pair_within_reach(int i, int j, int jw, const rheo::lubrication::PairPrefactors &p,
+                         double delx, double dely, double delz, double rsq);
   // Adds the drag; returns displacement_bound_sq(x_at_close_build_) when asked to measure
   // it (one loop over the atoms), or HUGE_VAL if an owned atom's radius is not the one at
   // the gathering.
@@ -168,17 +135,25 @@ class PairLubricateBmpoly : public Pair {
     rheo::lubrication::Vec3 lo, u_lo, omega_inf;
     bool xy_shear;    // Gamma_xy is the gradient's only nonzero entry (or there is none)
   };
-  // largest_sq: per axis, the largest squared displacement since the close list's build.
-  template <class R, bool measure_displacement>
+  // The reference loop over the owned atoms from i0; largest_sq: per axis, the largest
+  // squared displacement since the close list's build.
+  template <bool measure_displacement>
   void drag_atoms(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
-  // drag_atoms for consecutive atoms as whole rows, Lanes<R>::count at a time (Double4
-  // in drag_avx2, Double8 in drag_avx512); returns the end.
-  template <class R, bool measure_displacement, bool xy_shear>
-  int drag_rows(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
-  template <bool measure_displacement>
-  int drag_avx2(int i0, const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
-  template <bool measure_displacement>
-  int drag_avx512(const DragFlow &flow, rheo::lubrication::Vec3 &largest_sq);
+
+  // The vector variants' parts of the loops above (pair_lubricate_bmpoly_simd.h): each
+  // does the first items in whole groups of lanes and returns where the reference loop
+  // takes over. Here: none.
+  virtual int close_pairs_in_lanes(int c0) { return c0; }
+  virtual int filter_in_lanes(int & /*nclose*/, const double * /*reach_sq*/) { return 0; }
+  virtual int drag_in_lanes(int i0, const DragFlow & /*flow*/, bool /*measure_displacement*/,
+                            rheo::lubrication::Vec3 & /*largest_sq*/) { return i0; }
+
+  // Row 0 of a LAMMPS per-atom (n x 3) array: memory->create allocates it as one
+  // contiguous block, so it can be read as n rows of 3 (one load less per access than
+  // a[j][k]).
+  template <class T> static T *rows(double **a) {
+    return a ? reinterpret_cast<T *>(a[0]) : nullptr;
+  }
 };
 
 }    // namespace LAMMPS_NS

@@ -2,14 +2,15 @@
 
 #include "force.h"
 #include "lammps.h"
-#include "lammps/pair_lubricate_bmpoly.h"
+#include "lammps/pair_lubricate_bmpoly_simd.h"
 
 namespace rheo {
 
 // Debian's LAMMPS has no PLUGIN package; its style maps are public, so a style compiled
-// into our binary is added the way LAMMPS adds its own at construction.
+// into our binary is added the way LAMMPS adds its own at construction. lubricate/bmpoly's
+// creator picks the reference style or a vector variant for the CPU.
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
-  (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::PairLubricateBmpoly::creator;
+  (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::create_pair_lubricate_bmpoly;
 }
 
 }  // namespace rheo
