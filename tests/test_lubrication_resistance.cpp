@@ -1,6 +1,6 @@
 // Unit tests of the pure resistance functions of pair_style lubricate/bmpoly
 // (src/lammps/lubrication_resistance.h), against leading-order expressions written out
-// here independently from ../shared/reference/physics.md §2 (Jeffrey & Onishi 1984).
+// here independently from the table of docs/physics.md (Jeffrey & Onishi 1984).
 //
 // Tolerances: the header and the expressions below evaluate the same formulas in a
 // different order, so they agree to a few ulps; 1e-12 relative leaves room for that and
@@ -32,7 +32,7 @@ Settings settings(bool log_terms = true) {
   return s;
 }
 
-// Independent leading-order coefficients (physics.md §2, written from the table).
+// Independent leading-order coefficients (written from the table of docs/physics.md).
 struct Expected {
   double x_a, y_a, y_b_i, y_b_j, y_c_11, y_c_12, y_c_22;
 };
@@ -69,7 +69,7 @@ const std::vector<std::pair<double, double>> kRadii = {
 const Vec3 kN{0.36, -0.48, 0.8};    // a unit vector (0.36^2 + 0.48^2 + 0.8^2 = 1)
 
 TEST(LubricationResistance, PhysicsMdSqueezeNumbers) {
-  // physics.md: (3/2) pi eta abar^2 / h at h = 0.01, eta = 1 is 471, 641, 924 for 1-1,
+  // docs/physics.md: (3/2) pi eta abar^2 / h at h = 0.01, eta = 1 is 471, 641, 924 for 1-1,
   // 1-1.4, 1.4-1.4. These three numbers are the 1/xi term only (all three: with the
   // ln(1/xi) term X_A would be 471.2 + 6pi*0.225*ln(100) = 490.7 for 1-1), so they are
   // checked with the log terms off.
@@ -81,7 +81,7 @@ TEST(LubricationResistance, PhysicsMdSqueezeNumbers) {
   // With the logs on, the 1-1 value includes 6 pi a (9/40) ln(1/xi).
   EXPECT_NEAR(pair_resistance(1, 1, 0.01, settings()).x_a,
               1.5 * kPi / 0.01 + 6 * kPi * 0.225 * std::log(100.0), 1e-10);
-  // physics.md §5: X_A at h_min = 0.001 with eta = 0.1: 474, 645, 928 (logs included).
+  // X_A at h_min = 0.001 with the seed's eta = 0.1: 474, 645, 928 (logs included).
   Settings seed = settings();
   seed.viscosity = 0.1;
   EXPECT_NEAR(pair_resistance(1, 1, 0.001, seed).x_a, 474, 0.5);

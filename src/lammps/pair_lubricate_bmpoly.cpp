@@ -150,8 +150,8 @@ void PairLubricateBmpoly::init_style()
   inner_skin_ = 0.1 * neighbor->skin;
   // The close list's margin, a twentieth of that: the pairs in it but out of reach (a few
   // % of it) cost less than filtering the candidates every step, and it is built again
-  // every ~150 steps in the seed's shear (a tenth: ~300 steps, 5 k instructions per step
-  // more at N = 2000; three hundredths: ~100 steps, 1 k less).
+  // every ~150 steps in the seed's shear (a wider margin: rarer builds, but more pairs
+  // out of reach in every step's loop).
   close_margin_ = 0.05 * inner_skin_;
   candidates_valid_ = false;
   type_prefactors_.assign((ntypes + 1) * (ntypes + 1), {});

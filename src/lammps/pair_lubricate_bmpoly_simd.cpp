@@ -4,7 +4,7 @@
 // reference loops of pair_lubricate_bmpoly.cpp, so the same numbers bit for bit
 // (tests/lammps/test_pair_lubricate_bmpoly.cpp, tests/test_lubrication_resistance.cpp).
 // Compiled with -ffp-contract=off (CMakeLists.txt): the only fused multiply-adds are
-// those written in lubrication_resistance.h.
+// those written in simd_lanes.h.
 #include "lammps/pair_lubricate_bmpoly_simd.h"
 
 #include <algorithm>
@@ -346,7 +346,7 @@ RHEO_LUBRICATION_INLINE void add_pair_loads(double *f, double *torque, int i3, i
 // into one row per pair (fx fy tix tiy | tjx tjy fz tiz, and tjz), so that x and y of each
 // update are one 128-bit operation. No 128-bit read spans the two 256-bit halves written
 // by store_rows: such a read cannot be forwarded from the stores and waits for them to
-// reach the cache (it was the loop's hottest instruction).
+// reach the cache.
 template <class R, class C>
 RHEO_LUBRICATION_INLINE void apply_loads_from_rows(const C *c, double *f, double *torque,
                                                    const rheo::lubrication::PairLoadsT<R> &loads)
@@ -524,8 +524,8 @@ RHEO_LUBRICATION_INLINE void PairLubricateBmpolyAvx2::close_pair_apply(const Clo
 }
 
 // The loads of close_[c0, c0 + L::count m), L::count pairs at a time; returns the end.
-// Vector lanes without compiler contraction: the same IEEE operations as the double loop, so
-// the same numbers (a lane out of reach adds zero loads where the double loop skips the
+// Vector lanes without compiler contraction: the same IEEE operations as the reference
+// loop, so the same numbers (a lane out of reach adds zero loads where it skips the
 // pair). close_ is in runs of one type pair: a group whose first and last pairs share it
 // shares the prefactors.
 template <class R, bool tally>
@@ -540,7 +540,7 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpolyAvx2::close_pairs_in_blocks(int c
   // pass of both was too long for that: the log's wait showed).
   constexpr int block = 64 / lanes;
   // Not value-initialized: each stage is written before it is read, and zeroing them
-  // (their resistances default to zero) took ~170 stores per call, ~4 % of the loop's time.
+  // (their resistances default to zero) would be a store per field and group per call.
   union UninitializedStages {
     CloseStage<R> at[block];
     UninitializedStages() {}
@@ -573,7 +573,7 @@ RHEO_LUBRICATION_INLINE int PairLubricateBmpolyAvx2::close_pairs_in_blocks(int c
   return c0 + lanes * ngroups;
 }
 
-// (FMA: the fused multiply-adds of lubrication_resistance.h are single instructions.)
+// (FMA: the fused multiply-adds of simd_lanes.h are single instructions.)
 __attribute__((target("avx2,fma"))) int PairLubricateBmpolyAvx2::close_pairs_avx2(int c0, int nclose)
 {
   return eflag_global || vflag_either ? close_pairs_in_blocks<Double4, true>(c0, nclose)
@@ -589,7 +589,7 @@ PairLubricateBmpolyAvx512::close_pairs_avx512(int c0, int nclose)
 #endif
 
 // The filter of build_close_list on candidates [0, 4 m), four at a time; returns 4 m.
-// Each candidate's rsq by the double loop's operations (x and y as one 128-bit
+// Each candidate's rsq by the reference loop's operations (x and y as one 128-bit
 // subtraction), one comparison for four, and no branch on its outcome: every candidate
 // is stored at nclose, which then moves past the kept ones only.
 __attribute__((target("avx2"))) int PairLubricateBmpolyAvx2::filter_avx2(int &nclose,
@@ -630,7 +630,7 @@ __attribute__((target("avx2"))) int PairLubricateBmpolyAvx2::filter_avx2(int &nc
     const Double4 reach = c[0].k == c[3].k    // runs of one type pair (sorted)
         ? Double4{r0, r0, r0, r0}
         : Double4{r0, reach_sq[c[2].k], reach_sq[c[1].k], reach_sq[c[3].k]};
-    // As the double loop's rejection. (clang: the builtin here, in the AVX2 function.)
+    // As the reference loop's rejection. (clang: the builtin here, in the AVX2 function.)
 #if defined(__clang__)
     const int kept = ~__builtin_ia32_movmskpd256(reinterpret_cast<Double4>(rsq >= reach));
 #else
@@ -646,13 +646,13 @@ __attribute__((target("avx2"))) int PairLubricateBmpolyAvx2::filter_avx2(int &nc
   return m;
 }
 
-// Atoms [i0, i0 + n m), n = Lanes<R>::count at a time (no FMA: the double loop's numbers,
+// Atoms [i0, i0 + n m), n = Lanes<R>::count at a time (the reference loop's numbers,
 // operation for operation); returns the end. The drag is a coefficient per atom times
 // (v - u_inf) and (omega - omega_inf), done on whole rows (x0 y0 z0 x1 | ...). Only u_inf
 // needs x, y and z apart: positions transposed in and u_inf back to rows, or with
 // xy_shear (Gamma_xy the only nonzero entry, as under the seed's fix deform) none of that,
 // u_inf_x = u_lo,x + Gamma_xy (y - y_lo) being read off the rows shifted by one double.
-// (The double loop's u_inf_x adds Gamma_xx dx = Gamma_xz dz = +-0 to Gamma_xy dy, u_inf_y
+// (The reference loop's u_inf_x adds Gamma_xx dx = Gamma_xz dz = +-0 to Gamma_xy dy, u_inf_y
 // and u_inf_z only such zeros: the same numbers.) The displacements are per slot of the
 // rows as well: largest_sq takes, per axis, the largest over the slots holding it.
 template <class R, bool measure_displacement, bool xy_shear>
