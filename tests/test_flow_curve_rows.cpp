@@ -11,7 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/fit_data_from_table.h"
-#include "run/stored_analysis.h"
+#include "analysis/analysis_record.h"
+#include "analysis/point_keys.h"
 #include "store/results_store.h"
 
 namespace rheo {
@@ -19,6 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 using analysis::QualityFlag;
 using analysis::StoredRun;
+using analysis::flow_curve_key;
+using analysis::replica_group_key;
+using analysis::run_rheology_from_json;
+using analysis::stored_run_flags;
 
 StoredRun run(const std::string& hash, const std::string& group, int replica, double phi,
               double eta, double eta_err, analysis::QualityFlags flags = {}) {

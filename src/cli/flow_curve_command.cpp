@@ -22,17 +22,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/analysis_record.h"
 #include "analysis/fit_data_from_table.h"
 #include "analysis/flow_curve_rows.h"
 #include "analysis/flow_curve_table.h"
 #include "analysis/gnuplot_figure.h"
 #include "analysis/plots.h"
+#include "analysis/point_keys.h"
 #include "analysis/quality_flags.h"
 #include "analysis/value_format.h"
 #include "analysis/viscosity_fits.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
-#include "run/stored_analysis.h"
 #include "spec/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
@@ -174,12 +175,12 @@ Selection select_points(const ResultsStore& store, const FlowCurveArgs& args) {
     const double eta_f = number_at(row, 4);
     run.flags = analysis::parse_quality_flags(text_at(row, 5).value_or(""));
     const std::string point_json = text_at(row, 6).value_or("{}");
-    run.replica_group = replica_group_key(point_json);
-    s.curve_key_of[run.point_hash] = flow_curve_key(point_json);
+    run.replica_group = analysis::replica_group_key(point_json);
+    s.curve_key_of[run.point_hash] = analysis::flow_curve_key(point_json);
     if (const auto analysis_json = text_at(row, 7)) {
-      run.run = run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
-      // A store written before error_uncertain existed reads as today's (stored_analysis.h).
-      run.flags = stored_run_flags(run.flags, *analysis_json);
+      run.run = analysis::run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
+      // A store written before error_uncertain existed reads as today's (analysis/analysis_record.h).
+      run.flags = analysis::stored_run_flags(run.flags, *analysis_json);
     } else {  // no analysis record: eta_r alone
       run.run.quantities = {};
       for (auto* q : {&run.run.quantities.pressure, &run.run.quantities.eta_n,
@@ -427,10 +428,6 @@ std::string fit_report(const Fit& fit, const std::vector<FlowCurvePoint>& points
   return out;
 }
 
-nlohmann::json value_json(const analysis::MeanWithError& v) {
-  return {{"mean", number_json(v.mean)}, {"std_error", number_json(v.std_error)}};
-}
-
 nlohmann::json output_json(const std::vector<FlowCurvePoint>& points,
                            const std::vector<Fit>& fits, const FlowCurveArgs& args,
                            const std::vector<std::string>& warnings,
@@ -453,13 +450,13 @@ nlohmann::json output_json(const std::vector<FlowCurvePoint>& points,
                     {"phi", p.row.phi},
                     {"shear_rate", p.row.shear_rate},
                     {"n_replicas", p.row.n_replicas},
-                    {"eta_r", value_json(q.eta_r)},
-                    {"eta_n", value_json(q.eta_n)},
-                    {"N1", value_json(q.n1)},
-                    {"N2", value_json(q.n2)},
-                    {"mu_m", value_json(q.mu_m)},
-                    {"J", value_json(q.viscous_number)},
-                    {"pressure", value_json(q.pressure)},
+                    {"eta_r", analysis::mean_with_error_json(q.eta_r)},
+                    {"eta_n", analysis::mean_with_error_json(q.eta_n)},
+                    {"N1", analysis::mean_with_error_json(q.n1)},
+                    {"N2", analysis::mean_with_error_json(q.n2)},
+                    {"mu_m", analysis::mean_with_error_json(q.mu_m)},
+                    {"J", analysis::mean_with_error_json(q.viscous_number)},
+                    {"pressure", analysis::mean_with_error_json(q.pressure)},
                     {"flags", flags},
                     {"left_out", left_out},
                     {"inflated", inflated}});

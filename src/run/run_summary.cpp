@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/analysis_record.h"
 #include "analysis/quality_flags.h"
 #include "analysis/rheology_quantities.h"
 
@@ -16,10 +17,6 @@ namespace rheo {
 
 namespace {
 constexpr double kMaxNegativeStressFraction = 0.05;
-nlohmann::json value_json(const analysis::MeanWithError& v) {
-  auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; };
-  return {{"mean", finite_or_null(v.mean)}, {"std_error", finite_or_null(v.std_error)}};
-}
 std::optional<double> finite(double x) {
   return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
 }
@@ -113,34 +110,8 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
   result.quality_flags = analysis::to_string(analysis::quality_flags(
       ss, contacts.mean_overlap_over_a, point.stokes_number, settings.realised_a_over_L));
 
-  nlohmann::json record = {
-      {"eta_r", value_json(q.eta_r)},
-      {"pressure", value_json(q.pressure)},
-      {"eta_n", value_json(q.eta_n)},
-      {"n1", value_json(q.n1)},
-      {"n2", value_json(q.n2)},
-      {"mu_m", value_json(q.mu_m)},
-      {"viscous_number", value_json(q.viscous_number)},
-      {"steady_state",
-       {{"cut_index", ss.cut_index},
-        {"cut_strain", ss.cut_strain},
-        {"cut_at_limit", ss.cut_at_limit},
-        {"n_retained", ss.n_retained},
-        {"statistical_inefficiency", ss.statistical_inefficiency},
-        {"n_effective", ss.n_effective},
-        {"correlation_strain", ss.correlation_strain},
-        {"trend_slope", ss.trend_slope},
-        {"trend_slope_error", ss.trend_slope_error},
-        {"no_plateau", ss.no_plateau},
-        {"no_plateau_reason", ss.no_plateau_reason},
-        {"error_uncertain", ss.error_uncertain},
-        {"error_uncertain_reason", ss.error_uncertain_reason}}}};
-  auto optional_json = [](const std::optional<double>& v) {
-    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-  };
-  record["contacts"] = {{"mean_overlap_over_a", optional_json(contacts.mean_overlap_over_a)},
-                        {"contact_number", optional_json(contacts.contact_number)}};
-  result.analysis_json = record.dump();
+  result.analysis_json =
+      analysis::analysis_record_json(run, contacts.mean_overlap_over_a, contacts.contact_number);
   return result;
 }
 

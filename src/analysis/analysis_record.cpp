@@ -1,14 +1,14 @@
-#include "run/stored_analysis.h"
+#include "analysis/analysis_record.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-namespace rheo {
+namespace rheo::analysis {
 namespace {
+
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -25,7 +25,7 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
   return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
 }
 
-analysis::MeanWithError value(const nlohmann::json& record, const char* key) {
+MeanWithError value(const nlohmann::json& record, const char* key) {
   const auto it = record.find(key);
   if (it == record.end() || !it->is_object()) return {kNaN, kNaN};
   return {number_or_nan(*it, "mean"), number_or_nan(*it, "std_error")};
@@ -50,7 +50,7 @@ std::string joined(const std::vector<std::string>& reasons) {
 
 // The two doubts of a stored steady state; one stored before error_uncertain existed has
 // its no_plateau reasons sorted again.
-void read_doubts(const nlohmann::json& s, analysis::SteadyStateEstimate& ss) {
+void read_doubts(const nlohmann::json& s, SteadyStateEstimate& ss) {
   ss.no_plateau = s.value("no_plateau", false);
   ss.no_plateau_reason = s.value("no_plateau_reason", std::string());
   if (s.contains("error_uncertain")) {
@@ -61,7 +61,7 @@ void read_doubts(const nlohmann::json& s, analysis::SteadyStateEstimate& ss) {
   if (!ss.no_plateau) return;
   std::vector<std::string> biased, uncertain;
   for (const std::string& r : split_reasons(ss.no_plateau_reason))
-    (analysis::is_error_uncertainty_reason(r) ? uncertain : biased).push_back(r);
+    (is_error_uncertainty_reason(r) ? uncertain : biased).push_back(r);
   if (uncertain.empty()) return;  // unchanged (also a flag without reasons stays biased)
   ss.no_plateau = !biased.empty();
   ss.no_plateau_reason = joined(biased);
@@ -69,18 +69,53 @@ void read_doubts(const nlohmann::json& s, analysis::SteadyStateEstimate& ss) {
   ss.error_uncertain_reason = joined(uncertain);
 }
 
-std::string without(std::string_view point_json, std::initializer_list<const char*> keys) {
-  nlohmann::json j = parse_object(point_json, "point_json");
-  for (const char* key : keys) j.erase(key);
-  return j.dump();  // nlohmann's object is a sorted map: the text is canonical
-}
+nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
 
 }  // namespace
 
-analysis::RunRheology run_rheology_from_json(std::string_view analysis_json, double shear_rate,
+nlohmann::json mean_with_error_json(const MeanWithError& v) {
+  return {{"mean", finite_or_null(v.mean)}, {"std_error", finite_or_null(v.std_error)}};
+}
+
+std::string analysis_record_json(const RunRheology& run,
+                                 std::optional<double> mean_overlap_over_a,
+                                 std::optional<double> contact_number) {
+  const auto& q = run.quantities;
+  const auto& ss = run.steady_state;
+  nlohmann::json record = {
+      {"eta_r", mean_with_error_json(q.eta_r)},
+      {"pressure", mean_with_error_json(q.pressure)},
+      {"eta_n", mean_with_error_json(q.eta_n)},
+      {"n1", mean_with_error_json(q.n1)},
+      {"n2", mean_with_error_json(q.n2)},
+      {"mu_m", mean_with_error_json(q.mu_m)},
+      {"viscous_number", mean_with_error_json(q.viscous_number)},
+      {"steady_state",
+       {{"cut_index", ss.cut_index},
+        {"cut_strain", ss.cut_strain},
+        {"cut_at_limit", ss.cut_at_limit},
+        {"n_retained", ss.n_retained},
+        {"statistical_inefficiency", ss.statistical_inefficiency},
+        {"n_effective", ss.n_effective},
+        {"correlation_strain", ss.correlation_strain},
+        {"trend_slope", ss.trend_slope},
+        {"trend_slope_error", ss.trend_slope_error},
+        {"no_plateau", ss.no_plateau},
+        {"no_plateau_reason", ss.no_plateau_reason},
+        {"error_uncertain", ss.error_uncertain},
+        {"error_uncertain_reason", ss.error_uncertain_reason}}}};
+  auto optional_json = [](const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  record["contacts"] = {{"mean_overlap_over_a", optional_json(mean_overlap_over_a)},
+                        {"contact_number", optional_json(contact_number)}};
+  return record.dump();
+}
+
+RunRheology run_rheology_from_json(std::string_view analysis_json, double shear_rate,
                                              double eta_f) {
   const nlohmann::json record = parse_object(analysis_json, "analysis_json");
-  analysis::RunRheology run;
+  RunRheology run;
   run.shear_rate = shear_rate;
   run.eta_f = eta_f;
   auto& q = run.quantities;
@@ -112,27 +147,19 @@ analysis::RunRheology run_rheology_from_json(std::string_view analysis_json, dou
   return run;
 }
 
-analysis::QualityFlags stored_run_flags(const analysis::QualityFlags& column,
+QualityFlags stored_run_flags(const QualityFlags& column,
                                         std::string_view analysis_json) {
   const nlohmann::json record = parse_object(analysis_json, "analysis_json");
   const auto it = record.find("steady_state");
   if (it == record.end() || !it->is_object()) return column;
-  analysis::SteadyStateEstimate ss;
+  SteadyStateEstimate ss;
   read_doubts(*it, ss);
-  analysis::QualityFlags flags = column;
-  flags.erase(analysis::QualityFlag::kNoPlateau);
-  flags.erase(analysis::QualityFlag::kErrorUncertain);
-  if (ss.no_plateau) flags.insert(analysis::QualityFlag::kNoPlateau);
-  if (ss.error_uncertain) flags.insert(analysis::QualityFlag::kErrorUncertain);
+  QualityFlags flags = column;
+  flags.erase(QualityFlag::kNoPlateau);
+  flags.erase(QualityFlag::kErrorUncertain);
+  if (ss.no_plateau) flags.insert(QualityFlag::kNoPlateau);
+  if (ss.error_uncertain) flags.insert(QualityFlag::kErrorUncertain);
   return flags;
 }
 
-std::string replica_group_key(std::string_view point_json) {
-  return without(point_json, {"seed", "replica", "dump_every"});
-}
-
-std::string flow_curve_key(std::string_view point_json) {
-  return without(point_json, {"seed", "replica", "dump_every", "phi"});
-}
-
-}  // namespace rheo
+}  // namespace rheo::analysis

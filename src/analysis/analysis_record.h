@@ -1,14 +1,28 @@
 #pragma once
-// Reading back what summarise_run (run_summary.h) stored for a done run: the per-run
-// quantities and steady-state summary of analysis_json, and the key that identifies the
-// replicas of one physical point.
+// analysis_json, the per-run analysis a done run stores (docs/store.md), encoded and
+// decoded in this one place: the quantities (eta_r, pressure, eta_n, n1, n2, mu_m,
+// viscous_number, each {mean, std_error}), the steady-state summary and the contact
+// statistics.
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/quality_flags.h"
 #include "analysis/rheology_quantities.h"
 
-namespace rheo {
+namespace rheo::analysis {
+
+// {"mean": m, "std_error": e}, a non-finite number as null: the form of every quantity in
+// analysis_json and in flow-curve's JSON report.
+nlohmann::json mean_with_error_json(const MeanWithError& value);
+
+// The analysis_json text of a run: its quantities, its steady state and its contacts
+// (mean overlap over a, contact number; missing = null).
+std::string analysis_record_json(const RunRheology& run,
+                                 std::optional<double> mean_overlap_over_a,
+                                 std::optional<double> contact_number);
 
 // The quantities (eta_r, pressure, eta_n, n1, n2, mu_m, viscous_number, each {mean,
 // std_error}; null or missing = NaN) and the steady-state summary of an analysis_json.
@@ -17,22 +31,14 @@ namespace rheo {
 // reasons are sorted into the two kinds again (is_error_uncertainty_reason), so an old
 // store reads as a new one would have been written. Throws std::runtime_error on text that
 // is not a JSON object.
-analysis::RunRheology run_rheology_from_json(std::string_view analysis_json, double shear_rate,
+RunRheology run_rheology_from_json(std::string_view analysis_json, double shear_rate,
                                              double eta_f);
 
 // The flags of a stored run: its quality_flags column, with no_plateau and error_uncertain
 // those of analysis_json's steady state (read as above) when it has one. So a run stored
 // as no_plateau only because its autocorrelation time was unresolved is error_uncertain.
 // Throws std::runtime_error on text that is not a JSON object.
-analysis::QualityFlags stored_run_flags(const analysis::QualityFlags& column,
+QualityFlags stored_run_flags(const QualityFlags& column,
                                         std::string_view analysis_json);
 
-// Canonical text of a point's JSON without the keys that tell replicas apart (`seed`,
-// `replica`) or only control output (`dump_every`): equal keys, same physical point.
-// Throws std::runtime_error on text that is not a JSON object.
-std::string replica_group_key(std::string_view point_json);
-
-// The same without `phi` too: points on one flow curve eta_r(phi) share it.
-std::string flow_curve_key(std::string_view point_json);
-
-}  // namespace rheo
+}  // namespace rheo::analysis

@@ -1,0 +1,35 @@
+#include "analysis/point_keys.h"
+
+#include <initializer_list>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace rheo::analysis {
+namespace {
+
+nlohmann::json parse_object(std::string_view text, const char* what) {
+  nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    throw std::runtime_error(std::string(what) + " is not a JSON object: " + std::string(text));
+  }
+  return j;
+}
+
+std::string without(std::string_view point_json, std::initializer_list<const char*> keys) {
+  nlohmann::json j = parse_object(point_json, "point_json");
+  for (const char* key : keys) j.erase(key);
+  return j.dump();  // nlohmann's object is a sorted map: the text is canonical
+}
+
+}  // namespace
+
+std::string replica_group_key(std::string_view point_json) {
+  return without(point_json, {"seed", "replica", "dump_every"});
+}
+
+std::string flow_curve_key(std::string_view point_json) {
+  return without(point_json, {"seed", "replica", "dump_every", "phi"});
+}
+
+}  // namespace rheo::analysis
