@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <random>
 
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 
 namespace rheo::testing {
 

@@ -6,7 +6,7 @@
 
 #include "analysis/autocorrelated_mean.h"
 #include "analysis/steady_state.h"
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 
 namespace rheo::analysis {
 

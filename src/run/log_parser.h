@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 
 namespace rheo {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "run/log_parser.h"
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 
 namespace rheo {
 

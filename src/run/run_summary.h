@@ -6,7 +6,7 @@
 #include <string>
 
 #include "run/log_parser.h"
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
 #include "store/results_store.h"

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "run/stress_series.h"
+#include "analysis/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
 #include "store/fit_records.h"
