@@ -23,6 +23,7 @@
 #include "scale/task_store.h"
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
+#include "spec/spec_file.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 #include "store/db_path.h"
@@ -54,7 +55,8 @@ std::string run_and_capture(const std::string& command, int& status) {
 int array_command(const ArrayArgs& args) {
   if (args.scheduler != "slurm")
     throw InputError("--scheduler", args.scheduler, "only slurm is supported");
-  const CampaignSpec spec = load_campaign_spec(args.spec_path);
+  const std::string spec_text = read_spec_file(args.spec_path);
+  const CampaignSpec spec = parse_campaign_spec(spec_text, args.spec_path);
   check_writable_db_path(args.db_path);
   const std::string main_db = fs::absolute(args.db_path).string();
 
@@ -164,11 +166,8 @@ int array_command(const ArrayArgs& args) {
   if (!numeric_id)
     throw std::runtime_error("sbatch printed no job id: " + printable_text(out));
   try {
-    std::ifstream in(args.spec_path);
-    std::ostringstream spec_text;
-    spec_text << in.rdbuf();
     ResultsStore store = ResultsStore::open(main_db);
-    store.add_points(store.upsert_campaign(spec.name, spec_text.str()), records);
+    store.add_points(store.upsert_campaign(spec.name, spec_text), records);
   } catch (...) {
     run_and_capture("scancel " + job_id + " 2>&1", status);
     throw;

@@ -19,6 +19,7 @@
 #include "scale/local_task_store.h"
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
+#include "spec/spec_file.h"
 #include "store/db_path.h"
 
 namespace rheo::cli {
@@ -31,16 +32,14 @@ int run_command(const RunArgs& args) {
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
   // Everything is validated before the database is opened: bad input stores nothing.
-  const CampaignSpec spec = load_campaign_spec(args.spec_path);
+  // The file is read once: the text stored is the text parsed.
+  const std::string spec_text = read_spec_file(args.spec_path);
+  const CampaignSpec spec = parse_campaign_spec(spec_text, args.spec_path);
   check_writable_db_path(args.db_path);
   if (args.task < 0 || args.task >= args.task_count)
     throw InputError("--task", std::to_string(args.task),
                      fmt::format("must be in [0, {}) for --of {}", args.task_count,
                                  args.task_count));
-  std::ifstream in(args.spec_path);
-  std::ostringstream spec_text;
-  spec_text << in.rdbuf();
-
   CampaignRunOptions options;
   options.db_path = args.db_path;
   options.template_dir = template_dir();
@@ -70,7 +69,7 @@ int run_command(const RunArgs& args) {
     options.work_root = work_root_for(args.db_path);
     options.skip_done_in = {args.db_path};
   }
-  const auto summary = run_campaign(spec, spec_text.str(), options);
+  const auto summary = run_campaign(spec, spec_text, options);
   task_store.reset();
 
   // CPU time of this process (the orchestrator: set-up, rendering, progress, parsing,

@@ -5,14 +5,13 @@
 
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <iterator>
 
 #include "spec/input_error.h"
 #include "spec/json_text_position.h"
 #include "spec/nearest_key.h"
+#include "spec/short_text.h"
+#include "spec/spec_file.h"
 
 namespace rheo {
 namespace {
@@ -22,18 +21,54 @@ using Json = nlohmann::ordered_json;  // keeps the spec's key order for the swee
 const std::vector<std::string> kTopLevelKeys = {"name", "description", "base", "sweep",
                                                 "replicas"};
 
-// nlohmann's message after its own "... at line L, column C: " prefix.
+// nlohmann's message after its own "... at line L, column C: " prefix, cut short: it
+// quotes the token read so far, which may be a whole unterminated megabyte string.
 std::string parse_error_detail(const std::string& what) {
   const std::size_t column = what.find("column ");
   const std::size_t colon = column == std::string::npos ? column : what.find(": ", column);
-  return colon == std::string::npos ? what : what.substr(colon + 2);
+  return shortened(colon == std::string::npos ? what : what.substr(colon + 2), 200);
 }
 
-// Rejects a key given twice in one object: JSON allows it, but the later value would
-// silently win. Runs as nlohmann's parse callback.
-class DuplicateKeyGuard {
+// Offset of the first '[' or '{' (outside strings) that opens level `level`, or npos.
+std::size_t offset_of_level(const std::string& text, std::size_t level) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth == level) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
+// Runs as nlohmann's parse callback. Rejects a key given twice in one object (JSON allows
+// it, but the later value would silently win), and nesting deeper than kMaxSpecDepth: the
+// parser itself does not recurse, but nlohmann's dump and comparisons do, and 10^5 levels
+// overflowed the stack.
+class SpecParseGuard {
  public:
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+  explicit SpecParseGuard(const std::string& text) : text_(text) {}
+
+  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+    // `depth` of a container's start event: the number of containers around it.
+    if ((event == Json::parse_event_t::object_start ||
+         event == Json::parse_event_t::array_start) &&
+        depth >= static_cast<int>(kMaxSpecDepth)) {
+      const std::size_t offset = offset_of_level(text_, kMaxSpecDepth + 1);
+      const TextPosition p = text_position(text_, offset == std::string::npos ? 0 : offset);
+      throw InputError("spec", fmt::format("line {}, column {}", p.line, p.column),
+                       fmt::format("nested more than {} levels deep ('[' and '{{' inside "
+                                   "each other); a spec needs 3",
+                                   kMaxSpecDepth));
+    }
     switch (event) {
       case Json::parse_event_t::object_start:
         objects_.push_back({});
@@ -65,6 +100,7 @@ class DuplicateKeyGuard {
     for (std::size_t i = 0; i + 1 < objects_.size(); ++i) path += objects_[i].current_key + ".";
     return path + key;
   }
+  const std::string& text_;
   std::vector<OpenObject> objects_;
 };
 
@@ -79,7 +115,7 @@ std::string position_of(const std::string& text, const std::string& token) {
 Json parse_json(const std::string& text, const std::string& source) {
   const std::string in = source.empty() ? "" : " in " + source;
   try {
-    return Json::parse(text, DuplicateKeyGuard());
+    return Json::parse(text, SpecParseGuard(text));
   } catch (const Json::parse_error& e) {
     const TextPosition p = text_position(text, e.byte > 0 ? e.byte - 1 : 0);
     throw InputError("spec", fmt::format("line {}, column {}", p.line, p.column),
@@ -91,7 +127,7 @@ Json parse_json(const std::string& text, const std::string& source) {
     const std::size_t close = open == std::string::npos ? open : what.find('\'', open + 1);
     const std::string token =
         close == std::string::npos ? "" : what.substr(open + 1, close - open - 1);
-    throw InputError("spec", token,
+    throw InputError("spec", shortened(token, 60),
                      fmt::format("number is not finite as a double ({}){}",
                                  position_of(text, token), in));
   }
@@ -117,6 +153,12 @@ std::string parse_name(const Json& root) {
     throw InputError("name", json_value_text(name), "must be a string");
   }
   const std::string text = name.get<std::string>();
+  if (text.size() > kMaxNameLength) {
+    throw InputError("name", json_value_text(name),
+                     fmt::format("is {} characters long, more than {} (it becomes a folder "
+                                 "name, and longer ones break file names derived from it)",
+                                 text.size(), kMaxNameLength));
+  }
   bool safe = !text.empty() && text != "." && text != "..";
   for (char c : text) {
     safe = safe && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' ||
@@ -234,20 +276,12 @@ CampaignSpec parse_spec(const std::string& text, const std::string& source) {
 
 CampaignSpec parse_campaign_spec(const std::string& text) { return parse_spec(text, ""); }
 
+CampaignSpec parse_campaign_spec(const std::string& text, const std::string& source) {
+  return parse_spec(text, source);
+}
+
 CampaignSpec load_campaign_spec(const std::string& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) {
-    throw InputError("spec", path, "spec file does not exist");
-  }
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError("spec", path, "is a directory, not a spec file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("spec", path, "spec file cannot be opened");
-  const std::string text((std::istreambuf_iterator<char>(in)),
-                         std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError("spec", path, "spec file cannot be read");
-  return parse_spec(text, path);
+  return parse_spec(read_spec_file(path), path);
 }
 
 }  // namespace rheo

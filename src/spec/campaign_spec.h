@@ -16,6 +16,11 @@ namespace rheo {
 inline constexpr std::int64_t kReplicaSeedStride = 1000;
 // Largest campaign a spec may describe (guards against accidental huge products).
 inline constexpr std::size_t kMaxCampaignPoints = 100000;
+// Longest campaign name: it becomes a folder name and part of longer file names (a
+// convergence ladder adds 30 characters), which must stay below the usual 255.
+inline constexpr std::size_t kMaxNameLength = 100;
+// Deepest nesting of '[' and '{' a spec may have (it needs 3).
+inline constexpr std::size_t kMaxSpecDepth = 32;
 
 struct SweepAxis {
   std::string key;                     // a parameter key (parameter_keys.h)
@@ -23,7 +28,7 @@ struct SweepAxis {
 };
 
 struct CampaignSpec {
-  std::string name;         // [A-Za-z0-9_.-]+, not "." or ".."; used as a folder name
+  std::string name;  // [A-Za-z0-9_.-]{1,100}, not "." or ".."; used as a folder name
   std::string description;  // free text, never rendered into LAMMPS inputs
   int replicas = 1;
   DimensionlessPoint base;  // defaults + base values; swept keys are overridden per point
@@ -40,8 +45,11 @@ struct CampaignSpec {
 // Parses and validates spec text. Errors: InputError with field paths like "base.mu",
 // "sweep.phi[2]", "replicas", or "spec" (malformed JSON, value "line L, column C").
 CampaignSpec parse_campaign_spec(const std::string& text);
+// The same, naming `source` (the file) in the messages about malformed JSON.
+CampaignSpec parse_campaign_spec(const std::string& text, const std::string& source);
 
-// Reads and parses a spec file; a missing or unreadable file is InputError("spec", path).
+// Reads (read_spec_file, spec_file.h) and parses a spec file; a missing, unreadable,
+// special or oversized file is InputError("spec", path).
 CampaignSpec load_campaign_spec(const std::string& path);
 
 // The per-point checks (need the combination of values and the LAMMPS mapping): h_min <

@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <cctype>
 
+#include "spec/short_text.h"
+
 namespace rheo {
 namespace {
 
 constexpr std::size_t kCloseEnough = 3;  // edits beyond which we also list every key
+// Keys longer than this get no suggestion: no valid key is near, and the edit distance
+// costs their length times the candidates' (seconds for a megabyte-long key).
+constexpr std::size_t kMaxSuggestedKeyBytes = 100;
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -47,7 +52,12 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
 
 std::string unknown_key_message(const std::string& key,
                                 const std::vector<std::string>& candidates) {
-  std::string message = "unknown key '" + key + "'";
+  std::string message = "unknown key '" + shortened(key, 60) + "'";
+  if (key.size() > kMaxSuggestedKeyBytes) {
+    message += " (valid keys:";
+    for (const auto& candidate : candidates) message += " " + candidate;
+    return message + ")";
+  }
   const std::string nearest = nearest_key(key, candidates);
   if (nearest.empty()) return message;
   message += "; did you mean '" + nearest + "'?";

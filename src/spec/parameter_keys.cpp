@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "spec/input_error.h"
+#include "spec/short_text.h"
 
 namespace rheo {
 namespace {
@@ -89,11 +90,46 @@ const ParameterKey* find_parameter_key(const std::string& name) {
   return nullptr;
 }
 
+namespace {
+
+std::string quoted(const std::string& text, std::size_t limit) {
+  // `replace`: a cut may not end inside a character, but be safe if it does.
+  return nlohmann::ordered_json(shortened(text, limit + 1))
+      .dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+// Appends the JSON text of `json` to `out`, stopping once `out` is longer than `limit`:
+// never a dump of the whole value (megabytes, or a recursion as deep as its nesting, which
+// overflowed the stack at 10^5 levels), and at most `limit` levels deep, since each level
+// writes a bracket first.
+void append_json_text(const nlohmann::ordered_json& json, std::string& out,
+                      std::size_t limit) {
+  if (out.size() > limit) return;
+  if (json.is_array() || json.is_object()) {
+    out += json.is_array() ? '[' : '{';
+    bool first = true;
+    for (auto item = json.begin(); item != json.end(); ++item) {
+      if (out.size() > limit) return;
+      if (!first) out += ',';
+      first = false;
+      if (json.is_object()) out += quoted(item.key(), limit) + ":";
+      append_json_text(*item, out, limit);
+    }
+    out += json.is_array() ? ']' : '}';
+  } else if (json.is_string()) {
+    out += quoted(json.get_ref<const std::string&>(), limit);
+  } else {
+    out += json.dump();  // a number, boolean or null: short
+  }
+}
+
+}  // namespace
+
 std::string json_value_text(const nlohmann::ordered_json& json) {
   constexpr std::size_t kMaxLength = 60;
-  std::string text = json.dump();
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength - 3) + "...";
-  return text;
+  std::string text;
+  append_json_text(json, text, kMaxLength);
+  return shortened(text, kMaxLength);
 }
 
 ParameterValue parse_parameter_value(const ParameterKey& key,
