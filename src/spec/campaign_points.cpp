@@ -2,11 +2,16 @@
 // only be made per point.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "spec/campaign_spec.h"
 #include "spec/input_error.h"
+#include "spec/auto_timestep.h"
 #include "spec/lammps_mapping.h"
 
 namespace rheo {
@@ -55,89 +60,301 @@ std::string source_field(const CampaignSpec& spec, const std::vector<std::size_t
   return "base." + key;
 }
 
-void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
-                    const std::vector<std::size_t>& index) {
-  const auto field = [&](const char* key) { return source_field(spec, index, key); };
+// Something wrong with one point. `key` is the input key the check itself points at; for
+// a derived quantity (blame_by_reference) the error may name another: see blamed_key.
+struct PointProblem {
+  PointProblem(std::string key_, std::string message_, bool blame_by_reference_ = true,
+               std::optional<std::string> value_ = std::nullopt)
+      : key(std::move(key_)), message(std::move(message_)),
+        blame_by_reference(blame_by_reference_), value(std::move(value_)) {}
+  std::string key;
+  std::string message;
+  bool blame_by_reference;
+  std::optional<std::string> value;  // the value to quote, when not the key's own
+};
+
+// A positive, finite double that is not subnormal (a subnormal one has lost digits, and
+// its reciprocal is infinite).
+bool is_positive_normal(double x) { return x > 0 && std::isnormal(x); }
+
+// The first problem of the point, or none. Every LAMMPS quantity the templates receive is
+// finite and positive where it must be, and every step count within [1, 2^31 - 1].
+std::optional<PointProblem> point_problem(const DimensionlessPoint& point) {
   if (!(point.h_min < point.h_cut)) {
-    // Name the swept one of the two, if only one is swept: that is where the bad pair is.
-    const bool blame_h_cut = field("h_cut").rfind("sweep.", 0) == 0 &&
-                             field("h_min").rfind("base.", 0) == 0;
-    throw InputError(field(blame_h_cut ? "h_cut" : "h_min"),
-                     fmt::format("{}", blame_h_cut ? point.h_cut : point.h_min),
-                     fmt::format("h_min (= {}) must be < h_cut (= {})", point.h_min,
-                                 point.h_cut));
+    return PointProblem{"h_min",
+                        fmt::format("h_min (= {}) must be < h_cut (= {})", point.h_min,
+                                    point.h_cut),
+                        false, std::nullopt};
   }
   if (point.seed + 1 > kMaxInt32) {
-    throw InputError(field("seed"), fmt::format("{}", point.seed - kReplicaSeedStride *
-                                                                       point.replica),
-                     fmt::format("replica {} would use seeds {} and {}, beyond LAMMPS's "
-                                 "limit {}",
-                                 point.replica, point.seed, point.seed + 1, kMaxInt32));
+    return PointProblem{
+        "seed",
+        fmt::format("replica {} would use seeds {} and {}, beyond LAMMPS's limit {}",
+                    point.replica, point.seed, point.seed + 1, kMaxInt32),
+        false, fmt::format("{}", point.seed - kReplicaSeedStride * point.replica)};
   }
   const LammpsSettings settings = map_to_lammps(point);
+  const double large = settings.radius_large;
+  if (!std::isfinite(large * large * large)) {
+    return PointProblem{"size_ratio", "the volume of a large particle overflows a double"};
+  }
   const std::int64_t particles = settings.n_large + settings.n_small;
   if (particles < kMinParticles) {
-    throw InputError(field("a_over_L"), fmt::format("{}", point.a_over_L),
-                     fmt::format("the box holds only {} particles at phi = {} and "
-                                 "size_ratio = {}; at least {} are needed, lower a_over_L",
-                                 particles, point.phi, point.size_ratio, kMinParticles));
+    return PointProblem{"a_over_L",
+                        fmt::format("the box holds only {} particles at phi = {} and "
+                                    "size_ratio = {}; at least {} are needed, lower a_over_L",
+                                    particles, point.phi, point.size_ratio, kMinParticles)};
   }
   if (particles > kMaxParticles) {
-    throw InputError(field("a_over_L"), fmt::format("{}", point.a_over_L),
-                     fmt::format("the box would hold {} particles, more than the limit "
-                                 "{}; raise a_over_L",
-                                 particles, kMaxParticles));
+    return PointProblem{"a_over_L",
+                        fmt::format("the box would hold {} particles, more than the limit "
+                                    "{}; raise a_over_L",
+                                    particles, kMaxParticles)};
   }
+  if (!is_positive_normal(settings.box_length)) {
+    return PointProblem{"a_over_L", fmt::format("the box length {} is not a usable number",
+                                                settings.box_length)};
+  }
+  if (!is_positive_normal(settings.shear_rate)) {
+    return PointProblem{"stiffness_number",
+                        fmt::format("the shear rate gamma_dot = {} is not a positive normal "
+                                    "double",
+                                    settings.shear_rate)};
+  }
+  if (!is_positive_normal(settings.fluid_viscosity) ||
+      !is_positive_normal(settings.drag_coefficient)) {
+    return PointProblem{"stokes_number",
+                        fmt::format("the fluid viscosity eta_f = {} is not a positive normal "
+                                    "double",
+                                    settings.fluid_viscosity)};
+  }
+  // The lubrication cutoff of the largest pair within half the box: a pair then meets one
+  // periodic image of each other particle (h_cut = 1e300 reached LAMMPS's neighbour bins).
+  const double reach = 2 * large + settings.h_cut;
+  if (!(reach <= settings.box_length / 2)) {
+    return PointProblem{"h_cut",
+                        fmt::format("the lubrication reach of two large particles, 2 a_large "
+                                    "+ h_cut = {}, must be <= half the box length (= {})",
+                                    reach, settings.box_length / 2)};
+  }
+  const bool explicit_dt = point.timestep.has_value();
+  if (!is_positive_normal(settings.timestep) ||
+      !is_positive_normal(settings.stability_timestep)) {
+    return PointProblem{explicit_dt ? "timestep" : "h_min",
+                        fmt::format("the timestep {} (stability limit {}) is not a positive "
+                                    "normal double",
+                                    settings.timestep, settings.stability_timestep)};
+  }
+  if (explicit_dt && !point.allow_unstable &&
+      settings.timestep > settings.stability_timestep) {
+    DimensionlessPoint automatic = point;
+    automatic.timestep.reset();
+    return PointProblem{"timestep",
+                        fmt::format("above the stability limit {:.3g} of this point "
+                                    "(docs/numerics.md); use \"auto\" ({:.3g}), a timestep "
+                                    "<= {:.3g}, or \"allow_unstable\": true",
+                                    settings.stability_timestep,
+                                    map_to_lammps(automatic).timestep,
+                                    settings.stability_timestep),
+                        false, std::nullopt};
+  }
+  const double strain_per_step = settings.shear_rate * settings.timestep;
   if (settings.run_steps < 1) {
-    throw InputError(field("strain"), fmt::format("{}", point.strain),
-                     fmt::format("the strain is less than one timestep of shear "
-                                 "(gamma_dot dt = {})",
-                                 settings.shear_rate * settings.timestep));
+    return PointProblem{"strain",
+                        fmt::format("the strain is less than one timestep of shear "
+                                    "(gamma_dot dt = {})",
+                                    strain_per_step)};
   }
   if (settings.run_steps > kMaxInt32) {
-    throw InputError(field("strain"), fmt::format("{}", point.strain),
-                     fmt::format("needs {} steps of dt = {} at shear rate {}, more than "
-                                 "LAMMPS's {} per run; lower strain or raise "
-                                 "stiffness_number or timestep",
-                                 settings.run_steps, settings.timestep,
-                                 settings.shear_rate, kMaxInt32));
+    return PointProblem{"strain",
+                        fmt::format("needs {} steps of dt = {} at shear rate {}, more than "
+                                    "LAMMPS's {} per run; lower strain or raise "
+                                    "stiffness_number or timestep",
+                                    settings.run_steps, settings.timestep,
+                                    settings.shear_rate, kMaxInt32)};
   }
-  if (point.timestep && !point.allow_unstable && settings.timestep > settings.stability_timestep) {
-    throw InputError(field("timestep"), fmt::format("{}", *point.timestep),
-                     fmt::format("above the stability limit {:.3g} of this point "
-                                 "(docs/numerics.md); use \"auto\" ({:.3g}), a timestep "
-                                 "<= {:.3g}, or \"allow_unstable\": true",
-                                 settings.stability_timestep, [&] {
-                                   DimensionlessPoint automatic = point;
-                                   automatic.timestep.reset();
-                                   return map_to_lammps(automatic).timestep;
-                                 }(),
-                                 settings.stability_timestep));
+  if (settings.thermo_every > kMaxInt32) {
+    return PointProblem{"strain",
+                        fmt::format("a stress output every {} strain needs {} steps, more "
+                                    "than LAMMPS's {}",
+                                    kStressOutputStrain, settings.thermo_every, kMaxInt32)};
   }
   if (point.target_error > 0 && point.max_strain > 0 && point.max_strain < point.strain) {
-    throw InputError(field("max_strain"), fmt::format("{}", point.max_strain),
-                     fmt::format("must be >= strain (= {}): the run first shears `strain`, "
-                                 "then continues up to max_strain",
-                                 point.strain));
+    return PointProblem{"max_strain",
+                        fmt::format("must be >= strain (= {}): the run first shears "
+                                    "`strain`, then continues up to max_strain",
+                                    point.strain),
+                        false, std::nullopt};
   }
-  if (point.creation_timestep && !point.allow_unstable &&
+  if (point.target_error > 0) {
+    // Each further chunk is one LAMMPS run, at most up to max_strain.
+    const double max_strain = point.max_strain > 0 ? point.max_strain : 10 * point.strain;
+    const double chunk_steps = (max_strain - point.strain) / strain_per_step;
+    if (!(chunk_steps <= static_cast<double>(kMaxInt32))) {
+      return PointProblem{point.max_strain > 0 ? "max_strain" : "strain",
+                          fmt::format("continuing to max_strain {} could need a run of {:.3g} "
+                                      "steps, more than LAMMPS's {}",
+                                      max_strain, chunk_steps, kMaxInt32)};
+    }
+  }
+  const bool explicit_create_dt = point.creation_timestep.has_value();
+  if (!is_positive_normal(settings.create_timestep)) {
+    return PointProblem{"creation_timestep",
+                        fmt::format("the creation timestep {} is not a positive normal double",
+                                    settings.create_timestep)};
+  }
+  if (explicit_create_dt && !point.allow_unstable &&
       settings.create_timestep > settings.create_stability_timestep) {
-    throw InputError(field("creation_timestep"), fmt::format("{}", *point.creation_timestep),
-                     fmt::format("above the contact stability limit {:.3g} (t_c / 12.5 of the "
-                                 "small pair, docs/numerics.md); use \"auto\" or a smaller "
-                                 "value, or \"allow_unstable\": true",
-                                 settings.create_stability_timestep));
+    return PointProblem{"creation_timestep",
+                        fmt::format("above the contact stability limit {:.3g} (t_c / 12.5 of "
+                                    "the small pair, docs/numerics.md); use \"auto\" or a "
+                                    "smaller value, or \"allow_unstable\": true",
+                                    settings.create_stability_timestep),
+                        false, std::nullopt};
+  }
+  // The creation's drag (fix viscous) is integrated explicitly: unstable above m / drag.
+  if (!(explicit_create_dt && point.allow_unstable) &&
+      !(settings.create_timestep <= kDragStabilityFraction * settings.drag_time)) {
+    return PointProblem{"creation_timestep",
+                        fmt::format("the creation timestep {:.3g} is above the drag limit "
+                                    "m / (6 pi eta_f a) = {:.3g} of the creation's fix "
+                                    "viscous; give a smaller creation_timestep",
+                                    settings.create_timestep, settings.drag_time)};
+  }
+  if (!is_positive_normal(settings.create_duration)) {
+    return PointProblem{"creation_time",
+                        fmt::format("the creation time {} is not a positive normal double",
+                                    settings.create_duration)};
+  }
+  // Blame the key that was set: an explicit creation_time, else the timestep.
+  const char* create_key = point.creation_time ? "creation_time" : "creation_timestep";
+  const std::int64_t shortest_create =
+      point.phi > kCompressAbovePhi
+          ? std::min({settings.create_steps, settings.compress_steps, settings.settle_steps})
+          : settings.create_steps;
+  if (shortest_create < 1) {
+    return PointProblem{create_key,
+                        fmt::format("the creation stage would run {} steps of dt = {} for {} "
+                                    "time units; it needs at least 1",
+                                    shortest_create, settings.create_timestep,
+                                    settings.create_duration)};
   }
   if (settings.create_steps > kMaxInt32) {
-    // Blame the key that was set: an explicit creation_time, else the timestep.
-    const bool long_time = point.creation_time.has_value();
-    const auto& value = long_time ? point.creation_time : point.creation_timestep;
-    throw InputError(field(long_time ? "creation_time" : "creation_timestep"),
-                     value ? fmt::format("{}", *value) : "\"auto\"",
-                     fmt::format("the creation stage needs {} steps, more than LAMMPS's "
-                                 "{} per run",
-                                 settings.create_steps, kMaxInt32));
+    return PointProblem{create_key,
+                        fmt::format("the creation stage needs {} steps, more than LAMMPS's "
+                                    "{} per run",
+                                    settings.create_steps, kMaxInt32)};
   }
+  return std::nullopt;
+}
+
+// The seed paper's point (campaigns/seed.json): the reference that blamed_key resets a key
+// to.
+DimensionlessPoint reference_point() {
+  DimensionlessPoint p;
+  p.a_over_L = 0.06831487693074921;
+  p.stiffness_number = 1e-5;
+  p.stokes_number = 0.01;
+  p.mu = 0.1;
+  p.phi = 0.5;
+  p.strain = 3;
+  p.timestep = 1e-4;
+  p.creation_timestep = 1e-4;
+  p.creation_time = 100;
+  return p;
+}
+
+// The keys a reset may blame: the numbers the LAMMPS quantities derive from.
+const std::vector<std::string>& blameable_keys() {
+  static const std::vector<std::string> keys = {
+      "a_over_L", "stiffness_number", "stokes_number", "mu",       "phi",
+      "strain",   "size_ratio",       "kt_over_kn",    "h_min",    "h_cut",
+      "timestep", "creation_timestep", "creation_time", "max_strain"};
+  return keys;
+}
+
+std::optional<double> parameter_of(const DimensionlessPoint& p, const std::string& key) {
+  if (key == "a_over_L") return p.a_over_L;
+  if (key == "stiffness_number") return p.stiffness_number;
+  if (key == "stokes_number") return p.stokes_number;
+  if (key == "mu") return p.mu;
+  if (key == "phi") return p.phi;
+  if (key == "strain") return p.strain;
+  if (key == "size_ratio") return p.size_ratio;
+  if (key == "kt_over_kn") return p.kt_over_kn;
+  if (key == "h_min") return p.h_min;
+  if (key == "h_cut") return p.h_cut;
+  if (key == "timestep") return p.timestep;
+  if (key == "creation_timestep") return p.creation_timestep;
+  if (key == "creation_time") return p.creation_time;
+  if (key == "max_strain") return p.max_strain;
+  throw std::logic_error("parameter_of: no key " + key);
+}
+
+// How far a value is from the reference's, in decades ("auto" and 0 count as one).
+double distance(const std::optional<double>& value, const std::optional<double>& reference) {
+  if (value == reference) return 0;
+  if (!value || !reference || !(*value > 0) || !(*reference > 0)) return 1;
+  return std::abs(std::log10(*value / *reference));
+}
+
+// The keys of `candidates` that, reset alone to the reference point's value, leave the
+// point without any problem, farthest from the reference first.
+std::vector<std::string> keys_whose_reset_fixes(const DimensionlessPoint& point,
+                                                const std::vector<std::string>& candidates) {
+  const DimensionlessPoint reference = reference_point();
+  std::vector<std::pair<double, std::string>> fixing;
+  for (const auto& key : candidates) {
+    const auto value = parameter_of(point, key);
+    const auto reference_value = parameter_of(reference, key);
+    if (value == reference_value) continue;
+    DimensionlessPoint reset = point;
+    set_parameter(reset, key, reference_value);
+    if (!point_problem(reset)) fixing.emplace_back(distance(value, reference_value), key);
+  }
+  std::stable_sort(fixing.begin(), fixing.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::string> keys;
+  for (const auto& [d, key] : fixing) keys.push_back(key);
+  return keys;
+}
+
+// A derived quantity depends on several inputs (the timestep on h_min, the Stokes and
+// stiffness numbers, ...): the error names the key whose reset to the seed paper's value
+// alone makes the point valid (the farthest from it, if several do), else the check's own.
+std::string blamed_key(const DimensionlessPoint& point, const PointProblem& problem) {
+  const auto fixing = keys_whose_reset_fixes(point, blameable_keys());
+  return fixing.empty() ? problem.key : fixing.front();
+}
+
+std::string value_text(const DimensionlessPoint& point, const std::string& key) {
+  const auto value = parameter_of(point, key);
+  return value ? fmt::format("{}", *value) : "\"auto\"";
+}
+
+void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
+                    const std::vector<std::size_t>& index) {
+  const auto problem = point_problem(point);
+  if (!problem) return;
+  const auto field = [&](const std::string& key) { return source_field(spec, index, key); };
+  std::string key = problem->key;
+  if (problem->blame_by_reference) {
+    key = blamed_key(point, *problem);
+  } else if (key == "h_min") {
+    // The one of the pair whose reset fixes it; if both do, the swept one of the two, if
+    // only one is swept: that is where the bad pair is.
+    const auto fixing = keys_whose_reset_fixes(point, {"h_min", "h_cut"});
+    if (fixing.size() == 1) {
+      key = fixing.front();
+    } else {
+      const bool blame_h_cut = field("h_cut").rfind("sweep.", 0) == 0 &&
+                               field("h_min").rfind("base.", 0) == 0;
+      key = blame_h_cut ? "h_cut" : "h_min";
+    }
+  }
+  throw InputError(field(key), problem->value && key == problem->key ? *problem->value
+                                                                      : value_text(point, key),
+                   problem->message);
 }
 
 }  // namespace

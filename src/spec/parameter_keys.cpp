@@ -51,8 +51,9 @@ const std::vector<ParameterKey>& parameter_keys() {
       {"strain", K::real, true, 0, true, kInf, false, "total shear strain"},
       {"size_ratio", K::real, false, 1, false, kInf, false,
        "large radius over small radius"},
-      {"kt_over_kn", K::real, false, 0, false, kInf, false,
-       "tangential over normal contact stiffness"},
+      {"kt_over_kn", K::real, false, 0, false, 1, false,
+       "tangential over normal contact stiffness; elastic spheres have 2/3 to 1, and the "
+       "timestep rules resolve the normal contact, not a stiffer tangential one"},
       {"h_min", K::real, false, 0, true, kInf, false,
        "lubrication gap floor, in units of the small radius"},
       {"h_cut", K::real, false, 0, true, kInf, false,
