@@ -14,6 +14,7 @@
 #include "cli/option_checks.h"
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
+#include "run/restart_interval.h"
 #include "run/worker_process.h"
 #include "scale/ensemble_mode.h"
 #include "scale/local_task_store.h"
@@ -35,6 +36,7 @@ int run_command(const RunArgs& args) {
   // The file is read once: the text stored is the text parsed.
   const std::string spec_text = read_spec_file(args.spec_path);
   const CampaignSpec spec = parse_campaign_spec(spec_text, args.spec_path);
+  check_restart_every(args.restart_every_strain);
   check_writable_db_path(args.db_path);
   if (args.task < 0 || args.task >= args.task_count)
     throw InputError("--task", std::to_string(args.task),

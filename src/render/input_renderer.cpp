@@ -175,8 +175,11 @@ std::int64_t restart_every_steps(const LammpsSettings& s, double strain_interval
   if (!(strain_interval > 0) || !(s.timestep > 0) || !(s.shear_rate > 0)) return 0;
   const std::int64_t thermo = std::max<std::int64_t>(1, s.thermo_every);
   const double steps = strain_interval / (s.timestep * s.shear_rate);
-  const std::int64_t every =
-      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(steps / thermo))) * thermo;
+  // In thermo intervals; compared as a double first: an interval beyond the run (1e300
+  // strain) would overflow the conversion, which is undefined behaviour.
+  const double intervals = std::max(1.0, std::ceil(steps / static_cast<double>(thermo)));
+  if (!(intervals * static_cast<double>(thermo) < static_cast<double>(s.run_steps))) return 0;
+  const std::int64_t every = static_cast<std::int64_t>(intervals) * thermo;
   return every < s.run_steps ? every : 0;
 }
 
