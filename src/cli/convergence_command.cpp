@@ -26,6 +26,7 @@
 #include "cli/output_file.h"
 #include "cli/stop_report.h"
 #include "run/campaign_runner.h"
+#include "run/file_text.h"
 #include "run/worker_process.h"
 #include "spec/auto_timestep.h"
 #include "spec/campaign_spec.h"
@@ -135,7 +136,9 @@ int convergence_command(const ConvergenceArgs& args) {
   const int jobs = bounded_jobs(args.jobs, 1, "--jobs");
 
   std::vector<Rung> rungs = ladder(*chosen);
-  const std::string stem = fmt::format("{}-conv-{}", spec.name, rungs.front().hash);
+  // The rungs' names must pass the spec's name rule too: "-conv-", 16 hex digits, "-k".
+  const std::string stem = fmt::format(
+      "{}-conv-{}", spec.name.substr(0, kMaxNameLength - 24), rungs.front().hash);
 
   // One single-point campaign per rung: the ladder is not a Cartesian product.
   const fs::path spec_dir = fs::path(work_root_for(args.db_path)) / "convergence-specs";
@@ -148,7 +151,7 @@ int convergence_command(const ConvergenceArgs& args) {
                                    rungs[k].label);
     j["base"] = point_to_spec_base(rungs[k].point);
     const fs::path file = spec_dir / (j["name"].get<std::string>() + ".json");
-    std::ofstream(file) << j.dump(2) << "\n";
+    write_file_text(file, j.dump(2) + "\n");
     const CampaignSpec rung_spec = load_campaign_spec(file.string());
     CampaignRunOptions options;
     options.db_path = args.db_path;

@@ -1,6 +1,9 @@
 #include "run/file_text.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
 
 namespace rheo {
 
@@ -17,6 +20,18 @@ std::string read_file_text(const std::filesystem::path& path) {
   while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) text.append(buffer, n);
   std::fclose(file);
   return text;
+}
+
+void write_file_text(const std::filesystem::path& path, const std::string& text) {
+  const auto fail = [&](int error) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
+  };
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) fail(errno);
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  const int write_error = errno;
+  if (std::fclose(file) != 0) fail(errno);  // a delayed write error shows here
+  if (!written) fail(write_error);
 }
 
 }  // namespace rheo
