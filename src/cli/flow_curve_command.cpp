@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +36,7 @@
 #include "spec/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
+#include "store/where_condition.h"
 
 namespace rheo::cli {
 namespace {
@@ -59,42 +59,6 @@ std::string bare_message(const InputError& e) {
   const std::string what = e.what();
   const std::string prefix = e.field() + " = " + e.value() + ": ";
   return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
-}
-
-// --where is pasted into `WHERE (...)`: it must be one expression. Outside string literals
-// and quoted names: no ';', no comments, parentheses balanced and never closing more than
-// were opened (so the condition cannot escape its parentheses).
-void check_where(const std::string& where) {
-  const auto refuse = [&](const std::string& why) {
-    return InputError("--where", where, why + "; give one SQL condition on the results view, "
-                                              "e.g. \"phi >= 0.5 AND mu = 0.1\"");
-  };
-  int depth = 0;
-  char quote = 0;
-  bool any = false;
-  for (std::size_t i = 0; i < where.size(); ++i) {
-    const char c = where[i];
-    if (quote) {
-      if (c == quote) {
-        if (i + 1 < where.size() && where[i + 1] == quote) ++i;  // doubled quote
-        else quote = 0;
-      }
-      continue;
-    }
-    if (c == '\'' || c == '"' || c == '`') { quote = c; any = true; continue; }
-    if (c == '[') { quote = ']'; any = true; continue; }
-    if (c == ';') throw refuse("';' is not allowed (one condition, not statements)");
-    if (c == '-' && i + 1 < where.size() && where[i + 1] == '-')
-      throw refuse("comments ('--') are not allowed");
-    if (c == '/' && i + 1 < where.size() && where[i + 1] == '*')
-      throw refuse("comments ('/*') are not allowed");
-    if (c == '(') ++depth;
-    if (c == ')' && --depth < 0) throw refuse("unbalanced ')'");
-    if (!std::isspace(static_cast<unsigned char>(c))) any = true;
-  }
-  if (quote) throw refuse("unterminated quote");
-  if (depth != 0) throw refuse("unbalanced '('");
-  if (!any) throw refuse("empty condition");
 }
 
 // ---- reading the store ---------------------------------------------------------------------
@@ -499,7 +463,7 @@ fs::path friction_plot_path(const fs::path& plot) {
 
 int flow_curve_command(const FlowCurveArgs& args) {
   check_existing_db_path(args.db_path);
-  if (!args.where.empty()) check_where(args.where);
+  if (!args.where.empty()) check_where_condition(args.where);
   if (!args.plot.empty()) {
     check_output_file("--plot", args.plot);
     check_output_file("--plot", friction_plot_path(args.plot).string());  // its companion
