@@ -1,6 +1,7 @@
 // `rheo-campaign series --db PATH --point HASH [--plot FILE]`: eta_r against strain of the
 // done run of one point (the seed's Fig. 1(e)), re-analysed from its stored samples: where
 // the steady state starts, its mean and error, the flags, and a coarse strain profile.
+// The point and its stored averages are read through store/stored_point.h.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,19 +19,10 @@
 #include "spec/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
+#include "store/stored_point.h"
 
 namespace rheo::cli {
 namespace {
-
-std::string text_at(const std::vector<QueryValue>& row, std::size_t i) {
-  if (const auto* s = std::get_if<std::string>(&row[i])) return *s;
-  return "";
-}
-double number_at(const std::vector<QueryValue>& row, std::size_t i) {
-  if (const auto* d = std::get_if<double>(&row[i])) return *d;
-  if (const auto* n = std::get_if<std::int64_t>(&row[i])) return static_cast<double>(*n);
-  return std::nan("");
-}
 
 // Strain profile in `bins` equal strain windows: window, samples, mean eta_r.
 std::string strain_profile(const std::vector<double>& strain, const std::vector<double>& eta_r,
@@ -75,37 +67,26 @@ int series_command(const SeriesArgs& args) {
   }
 
   const auto store = ResultsStore::open_read_only(args.db_path);
-  // The prefix is validated hexadecimal: it can be pasted into the statement.
-  const auto points = store.query(
-      "SELECT p.point_hash, p.phi, p.shear_rate, p.fluid_viscosity, "
-      "(SELECT r.id FROM runs r WHERE r.point_hash = p.point_hash AND r.status = 'done'), "
-      "(SELECT r.status FROM runs r WHERE r.point_hash = p.point_hash ORDER BY r.id DESC "
-      "LIMIT 1), "
-      "(SELECT group_concat(c.name, ', ') FROM campaign_points cp JOIN campaigns c "
-      "ON c.id = cp.campaign_id WHERE cp.point_hash = p.point_hash) "
-      "FROM points p WHERE p.point_hash LIKE '" + prefix + "%' ORDER BY p.point_hash");
-  if (points.rows.empty()) {
+  const std::vector<StoredPoint> points = points_by_hash_prefix(store, prefix);
+  if (points.empty()) {
     throw InputError("--point", args.point_hash, "no such point in " + args.db_path);
   }
-  if (points.rows.size() > 1) {
+  if (points.size() > 1) {
     std::string list;
-    for (const auto& row : points.rows) list += (list.empty() ? "" : ", ") + text_at(row, 0);
+    for (const auto& p : points) list += (list.empty() ? "" : ", ") + p.hash;
     throw InputError("--point", args.point_hash, "ambiguous prefix: " + list);
   }
-  const auto& row = points.rows.front();
-  const std::string hash = text_at(row, 0);
-  const double phi = number_at(row, 1), shear_rate = number_at(row, 2), eta_f = number_at(row, 3);
-  const double run_id = number_at(row, 4);
-  const std::string latest = text_at(row, 5);
-  if (!std::isfinite(run_id)) {
+  const StoredPoint& point = points.front();
+  const std::string& hash = point.hash;
+  const double phi = point.phi, shear_rate = point.shear_rate, eta_f = point.fluid_viscosity;
+  if (!point.done_run) {
+    const std::string& latest = point.latest_status;
     throw InputError("--point", args.point_hash,
                      "has no done run (latest run: " + (latest.empty() ? "none" : latest) + ")");
   }
-  const auto id = static_cast<std::int64_t>(run_id);
-  const auto stored = store.query(
-      "SELECT quality_flags, eta_r, eta_r_err FROM point_results WHERE run_id = " +
-      std::to_string(id));
-  const std::string flags = stored.rows.empty() ? "" : text_at(stored.rows.front(), 0);
+  const std::int64_t id = *point.done_run;
+  const auto stored = stored_run_averages(store, id);
+  const std::string flags = stored ? stored->quality_flags : "";
 
   const StressSeries series = store.stress_series(id);
   if (series.samples.empty()) {
@@ -118,7 +99,7 @@ int series_command(const SeriesArgs& args) {
   const auto eta_r = analysis::reduced_viscosity_series(series, shear_rate, eta_f);
 
   fmt::print("point {} (campaign {}), phi = {:.4g}, run {}: {} samples, strain {:.4g} to {:.4g}\n",
-             hash, text_at(row, 6), phi, id, strain.size(), strain.front(), strain.back());
+             hash, point.campaigns, phi, id, strain.size(), strain.front(), strain.back());
   fmt::print("steady state from strain {:.4g} (sample {}{})\n", ss.cut_strain, ss.cut_index,
              ss.cut_at_limit ? ", at the limit of the MSER search" : "");
   fmt::print("eta_r = {} (1 s.e.) over {} samples: {:.3g} independent, correlation strain {:.3g}\n",
@@ -129,12 +110,12 @@ int series_command(const SeriesArgs& args) {
   fmt::print("flags: {}{}{}\n", flags.empty() ? "none" : flags,
              ss.no_plateau ? " (no plateau: " + ss.no_plateau_reason + ")" : "",
              ss.error_uncertain ? " (error uncertain: " + ss.error_uncertain_reason + ")" : "");
-  if (!stored.rows.empty()) {
-    const double stored_eta = number_at(stored.rows.front(), 1);
+  if (stored) {
+    const double stored_eta = stored->eta_r;
     if (std::isfinite(stored_eta) && std::abs(stored_eta - ss.mean) > 1e-9 * std::abs(ss.mean)) {
       fmt::print("note: the stored eta_r ({}) differs from this re-analysis: it was analysed "
-                 "by another version\n", analysis::format_with_error(
-                                             stored_eta, number_at(stored.rows.front(), 2)));
+                 "by another version\n",
+                 analysis::format_with_error(stored_eta, stored->eta_r_err));
     }
   }
   fmt::print("\n{}", strain_profile(strain, eta_r, ss.cut_strain, 10));
