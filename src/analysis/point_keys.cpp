@@ -1,6 +1,8 @@
 #include "analysis/point_keys.h"
 
 #include <initializer_list>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -30,6 +32,18 @@ std::string replica_group_key(std::string_view point_json) {
 
 std::string flow_curve_key(std::string_view point_json) {
   return without(point_json, {"seed", "replica", "dump_every", "phi"});
+}
+
+std::vector<std::string> differing_keys(const std::vector<std::string>& flow_curve_keys) {
+  std::map<std::string, std::set<std::string>> values;
+  for (const auto& key : flow_curve_keys) {
+    const nlohmann::json fields = parse_object(key, "flow_curve_key");
+    for (const auto& [name, value] : fields.items()) values[name].insert(value.dump());
+  }
+  std::vector<std::string> names;
+  for (const auto& [name, distinct] : values)
+    if (distinct.size() > 1) names.push_back(name);
+  return names;
 }
 
 }  // namespace rheo::analysis

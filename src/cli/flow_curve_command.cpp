@@ -2,10 +2,10 @@
 // [--plot FILE] [--csv FILE] [--json] [--include-flagged]`: eta_r(phi) of the done points
 // (replicas combined), a fit, its record in the database, the table as CSV and figures.
 //
-// Reading goes through the read-only query path; --where is pasted into it as one
-// parenthesised condition on the `results` view. The store is opened read-write only at the
-// end, to record the fit (tables fits, fit_points); a database that cannot be written gets a
-// warning and no record.
+// The runs are read on the read-only query path (store/flow_curve_selection.h); --where is
+// pasted into it as one parenthesised condition on the `results` view. The store is opened
+// read-write only at the end, to record the fit (tables fits, fit_points); a database that
+// cannot be written gets a warning and no record.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,7 +15,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +34,7 @@
 #include "cli/output_file.h"
 #include "spec/input_error.h"
 #include "store/db_path.h"
+#include "store/flow_curve_selection.h"
 #include "store/results_store.h"
 #include "store/where_condition.h"
 
@@ -48,131 +48,12 @@ using analysis::FlowCurveRow;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string sql_quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
-  return quoted + "'";
-}
-
-// The message of an InputError without its "field = value: " prefix.
-std::string bare_message(const InputError& e) {
-  const std::string what = e.what();
-  const std::string prefix = e.field() + " = " + e.value() + ": ";
-  return what.compare(0, prefix.size(), prefix) == 0 ? what.substr(prefix.size()) : what;
-}
-
-// ---- reading the store ---------------------------------------------------------------------
-
-std::optional<std::string> text_at(const std::vector<QueryValue>& row, std::size_t i) {
-  if (const auto* s = std::get_if<std::string>(&row[i])) return *s;
-  return std::nullopt;
-}
-double number_at(const std::vector<QueryValue>& row, std::size_t i) {
-  if (const auto* d = std::get_if<double>(&row[i])) return *d;
-  if (const auto* n = std::get_if<std::int64_t>(&row[i])) return static_cast<double>(*n);
-  return kNaN;
-}
-
-struct Selection {
-  std::vector<analysis::StoredRun> runs;
-  std::map<std::string, std::string> curve_key_of;  // point hash -> flow_curve_key
-  std::map<std::string, std::int64_t> not_done;     // status -> points (selected campaign)
-};
-
-std::string campaign_condition(const FlowCurveArgs& args) {
-  return args.campaign.empty() ? std::string() : " AND campaign = " + sql_quote(args.campaign);
-}
-
-// Runs one read-only statement whose only user text is --where: its errors are --where's.
-QueryResult query_with_where(const ResultsStore& store, const FlowCurveArgs& args,
-                             const std::string& sql) {
-  try {
-    return store.query(sql);
-  } catch (const InputError& e) {
-    if (!args.where.empty()) throw InputError("--where", args.where, bare_message(e));
-    throw;
-  }
-}
-
-Selection select_points(const ResultsStore& store, const FlowCurveArgs& args) {
-  if (!args.campaign.empty()) {
-    const auto known = store.query("SELECT name FROM campaigns ORDER BY name");
-    bool found = false;
-    std::string names;
-    for (const auto& row : known.rows) {
-      const std::string name = text_at(row, 0).value_or("");
-      found = found || name == args.campaign;
-      names += (names.empty() ? "" : ", ") + name;
-    }
-    if (!found) {
-      throw InputError("--campaign", args.campaign,
-                       "no such campaign in the database (known: " +
-                           (names.empty() ? std::string("none") : names) + ")");
-    }
-  }
-  const std::string where = args.where.empty() ? "" : " AND (" + args.where + ")";
-  const std::string selected =
-      "SELECT * FROM results WHERE 1" + campaign_condition(args) + where;
-
-  Selection s;
-  const auto counts = query_with_where(
-      store, args,
-      "SELECT status, count(DISTINCT point_hash) FROM (" + selected +
-          ") WHERE status != 'done' GROUP BY status ORDER BY status");
-  for (const auto& row : counts.rows)
-    s.not_done[text_at(row, 0).value_or("?")] = static_cast<std::int64_t>(number_at(row, 1));
-
-  const auto rows = query_with_where(
-      store, args,
-      "SELECT r.point_hash, r.replica, r.phi, r.shear_rate, p.fluid_viscosity, "
-      "r.quality_flags, p.point_json, pr.analysis_json, r.eta_r, r.eta_r_err "
-      "FROM (" + selected + " AND status = 'done') r "
-      "JOIN points p ON p.point_hash = r.point_hash "
-      "JOIN point_results pr ON pr.run_id = r.run_id "
-      "ORDER BY r.phi, r.point_hash");
-  for (const auto& row : rows.rows) {
-    analysis::StoredRun run;
-    run.point_hash = text_at(row, 0).value_or("");
-    run.replica = static_cast<int>(number_at(row, 1));
-    run.phi = number_at(row, 2);
-    run.shear_rate = number_at(row, 3);
-    const double eta_f = number_at(row, 4);
-    run.flags = analysis::parse_quality_flags(text_at(row, 5).value_or(""));
-    const std::string point_json = text_at(row, 6).value_or("{}");
-    run.replica_group = analysis::replica_group_key(point_json);
-    s.curve_key_of[run.point_hash] = analysis::flow_curve_key(point_json);
-    if (const auto analysis_json = text_at(row, 7)) {
-      run.run = analysis::run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
-      // A store written before error_uncertain existed reads as today's (analysis/analysis_record.h).
-      run.flags = analysis::stored_run_flags(run.flags, *analysis_json);
-    } else {  // no analysis record: eta_r alone
-      run.run.quantities = {};
-      for (auto* q : {&run.run.quantities.pressure, &run.run.quantities.eta_n,
-                      &run.run.quantities.n1, &run.run.quantities.n2, &run.run.quantities.mu_m,
-                      &run.run.quantities.viscous_number})
-        *q = {kNaN, kNaN};
-      run.run.quantities.eta_r = {number_at(row, 8), number_at(row, 9)};
-    }
-    run.run.steady_state.no_plateau = run.flags.count(analysis::QualityFlag::kNoPlateau) > 0;
-    run.run.steady_state.error_uncertain =
-        run.flags.count(analysis::QualityFlag::kErrorUncertain) > 0;
-    s.runs.push_back(std::move(run));
-  }
-  return s;
-}
-
 // Keys of the points' JSON (other than phi, seed, replica) whose values differ: a flow curve
 // mixing them is not one curve.
-std::vector<std::string> differing_keys(const Selection& s) {
-  std::map<std::string, std::set<std::string>> values;
-  for (const auto& [hash, key] : s.curve_key_of) {
-    const nlohmann::json fields = nlohmann::json::parse(key);
-    for (const auto& [name, value] : fields.items()) values[name].insert(value.dump());
-  }
-  std::vector<std::string> names;
-  for (const auto& [name, distinct] : values)
-    if (distinct.size() > 1) names.push_back(name);
-  return names;
+std::vector<std::string> differing_keys(const FlowCurveSelection& s) {
+  std::vector<std::string> curve_keys;
+  for (const auto& [hash, key] : s.curve_key_of) curve_keys.push_back(key);
+  return analysis::differing_keys(curve_keys);
 }
 
 // ---- fits ----------------------------------------------------------------------------------
@@ -475,10 +356,10 @@ int flow_curve_command(const FlowCurveArgs& args) {
   }
   if (!args.csv.empty()) check_output_file("--csv", args.csv);
 
-  Selection selection;
+  FlowCurveSelection selection;
   {
     const auto store = ResultsStore::open_read_only(args.db_path);
-    selection = select_points(store, args);
+    selection = select_flow_curve_runs(store, args.campaign, args.where);
   }
   const std::vector<FlowCurvePoint> points = analysis::group_replicas(selection.runs);
   const std::vector<FlowCurveRow> rows = analysis::flow_curve_rows(points);
