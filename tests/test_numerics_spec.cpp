@@ -6,7 +6,7 @@
 #include <string>
 
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/row_format.h"
 #include "store/schema.h"
 #include "store/sqlite_connection.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec_render_check.h"
 
 namespace rheo {

@@ -20,7 +20,7 @@
 #include "run/file_text.h"
 #include "run/restart_interval.h"
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/lammps_mapping.h"
 #include "spec/parameter_keys.h"
 #include "spec/spec_file.h"

@@ -20,7 +20,7 @@
 
 #include "scale/collected_status.h"
 #include "scale/task_store.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/read_only_open.h"
 #include "store/read_only_query.h"

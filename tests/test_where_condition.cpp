@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo {
 namespace {

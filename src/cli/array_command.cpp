@@ -22,7 +22,7 @@
 #include "scale/shell_quote.h"
 #include "scale/task_store.h"
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/spec_file.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"

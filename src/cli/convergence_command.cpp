@@ -30,7 +30,7 @@
 #include "run/worker_process.h"
 #include "spec/auto_timestep.h"
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 #include "store/db_path.h"

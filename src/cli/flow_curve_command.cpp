@@ -25,7 +25,7 @@
 #include "analysis/viscosity_fits.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/flow_curve_selection.h"
 #include "store/results_store.h"

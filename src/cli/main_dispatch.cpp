@@ -14,7 +14,7 @@
 #include "cli/commands.h"
 #include "cli/option_checks.h"
 #include "run/worker_process.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo::cli {
 

@@ -9,7 +9,7 @@
 #include "cli/commands.h"
 #include "scale/merge.h"
 #include "scale/task_store.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 
 namespace rheo::cli {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace fs = std::filesystem;
 

@@ -14,7 +14,7 @@
 #include "render/point_file.h"
 #include "render/point_folder.h"
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 

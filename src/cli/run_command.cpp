@@ -19,7 +19,7 @@
 #include "scale/ensemble_mode.h"
 #include "scale/local_task_store.h"
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/spec_file.h"
 #include "store/db_path.h"
 
@@ -28,8 +28,8 @@ namespace rheo::cli {
 int run_command(const RunArgs& args) {
   // The orchestrator frees and allocates the same few MB per point (logs, samples,
   // SQLite's page cache); glibc would hand freed memory back to the kernel and fault it
-  // in again, a page fault per 4 KB (measured ~35 us each on the benchmark machine, 90 a
-  // point). Keep it: the orchestrator is small and lives as long as its campaign.
+  // in again, a page fault per 4 KB, about 90 a point. Keep it: the orchestrator is small
+  // and lives as long as its campaign.
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
   // Everything is validated before the database is opened: bad input stores nothing.

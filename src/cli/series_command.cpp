@@ -16,7 +16,7 @@
 #include "analysis/value_format.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
 #include "store/stored_point.h"

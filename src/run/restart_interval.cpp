@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo {
 

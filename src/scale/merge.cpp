@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
 #include "store/schema.h"

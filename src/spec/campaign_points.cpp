@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "spec/campaign_spec.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/auto_timestep.h"
 #include "spec/lammps_mapping.h"
 

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <set>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "spec/json_text_position.h"
 #include "spec/nearest_key.h"
-#include "spec/short_text.h"
+#include "common/printable_text.h"
 #include "spec/spec_file.h"
 
 namespace rheo {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "spec/short_text.h"
+#include "common/printable_text.h"
 
 namespace rheo {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "spec/input_error.h"
-#include "spec/short_text.h"
+#include "common/input_error.h"
+#include "common/printable_text.h"
 
 namespace rheo {
 namespace {

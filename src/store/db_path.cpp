@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo {
 namespace fs = std::filesystem;

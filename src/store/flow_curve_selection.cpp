@@ -7,7 +7,7 @@
 #include "analysis/analysis_record.h"
 #include "analysis/point_keys.h"
 #include "analysis/quality_flags.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/where_condition.h"
 
 namespace rheo {

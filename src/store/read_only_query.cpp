@@ -11,7 +11,7 @@
 #include <utility>
 #include <variant>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/read_only_open.h"
 #include "store/sqlite_connection.h"

@@ -5,7 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/read_only_open.h"
 #include "store/read_only_query.h"

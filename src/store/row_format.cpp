@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/printable_text.h"
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "spec/input_error.h"
+#include "common/input_error.h"
 
 namespace rheo {
 

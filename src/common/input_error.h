@@ -1,12 +1,11 @@
 #pragma once
 // Invalid user input (spec file, CLI option, query). The CLI turns it into a message
 // naming the field and the value, and exit status 2, before anything is stored. Field and
-// value are kept up to kMaxQuotedBytes, the message up to kMaxMessageBytes (short_text.h).
+// value are kept up to kMaxQuotedBytes, the message up to kMaxMessageBytes (printable_text.h).
 #include <stdexcept>
 #include <string>
 
 #include "common/printable_text.h"
-#include "spec/short_text.h"
 
 namespace rheo {
 
