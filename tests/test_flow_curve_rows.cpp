@@ -1,6 +1,7 @@
 // From stored runs to flow-curve rows: the replica key of a point's JSON, analysis_json read
 // back, replicas grouped and combined with combine_replicas, flags joined, fit outcomes per
 // stored point; and fits recorded in the store (schema v2 tables fits, fit_points).
+#include "temp_dir.h"
 #include "analysis/flow_curve_rows.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 
 namespace rheo {
 namespace {
+using test_support::TempDir;
 namespace fs = std::filesystem;
 using analysis::QualityFlag;
 using analysis::StoredRun;
@@ -207,20 +209,6 @@ TEST(FlowCurveRows, FitOutcomesCoverEveryReplica) {
   EXPECT_EQ(real[2].reason, "flagged: no_plateau");
 }
 
-class TempDb {
- public:
-  TempDb() {
-    std::string pattern = (fs::temp_directory_path() / "rheo-fits-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    dir_ = pattern;
-  }
-  ~TempDb() { fs::remove_all(dir_); }
-  std::string file() const { return (dir_ / "fits.db").string(); }
-
- private:
-  fs::path dir_;
-};
-
 PointRecord point(const std::string& hash, double phi) {
   PointRecord record;
   record.hash = hash;
@@ -237,8 +225,8 @@ std::int64_t count(const ResultsStore& store, const std::string& sql) {
 }
 
 TEST(FitRecords, AFitAndItsPointsAreStoredTogether) {
-  TempDb tmp;
-  auto store = ResultsStore::open(tmp.file());
+  TempDir tmp;
+  auto store = ResultsStore::open(tmp.file("fits.db"));
   const auto campaign = store.upsert_campaign("c", "{}");
   store.add_points(campaign, {point("p1", 0.45), point("p2", 0.5)});
 
@@ -275,7 +263,7 @@ TEST(FitRecords, AFitAndItsPointsAreStoredTogether) {
   EXPECT_ANY_THROW(store.record_fit(fit));
   EXPECT_EQ(count(store, "SELECT count(*) FROM fits"), 1);
 
-  auto read_only = ResultsStore::open_read_only(tmp.file());
+  auto read_only = ResultsStore::open_read_only(tmp.file("fits.db"));
   EXPECT_THROW(read_only.record_fit(fit), std::logic_error);
 }
 

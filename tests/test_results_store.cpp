@@ -1,6 +1,7 @@
 // The results store on real SQLite files in a temporary directory: schema, idempotent
 // points, run life cycle, atomic finish_run (also under kill -9), abandoned runs, the
 // read-only query and the row formats.
+#include "temp_dir.h"
 #include "store/results_store.h"
 
 #include <fmt/format.h>
@@ -26,22 +27,8 @@
 
 namespace rheo {
 namespace {
+using test_support::TempDir;
 namespace fs = std::filesystem;
-
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "rheo-store-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // The seed's case (phi = 0.5: L = 14.6381, 100 + 100 particles) with phi and replica varied.
 PointRecord seed_point(const std::string& hash, double phi, int replica = 0) {

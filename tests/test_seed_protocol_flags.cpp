@@ -22,6 +22,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "temp_dir.h"
 #include "analysis/quality_flags.h"
 #include "analysis/viscosity_fits.h"
 #include "run/run_summary.h"
@@ -30,6 +31,7 @@
 
 namespace rheo {
 namespace {
+using test_support::TempDir;
 
 namespace fs = std::filesystem;
 using testing::SyntheticRun;
@@ -119,20 +121,6 @@ PointResult as_stored_before_error_uncertain(PointResult result) {
   result.quality_flags = analysis::to_string(flags);
   return result;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "rheo-seed-protocol-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    dir_ = pattern;
-  }
-  ~TempDir() { fs::remove_all(dir_); }
-  fs::path operator/(const std::string& name) const { return dir_ / name; }
-
- private:
-  fs::path dir_;
-};
 
 std::string hash_of(const FixtureRun& r) { return fixture_point(r).hash; }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
 #include "render/input_renderer.h"
 #include "run/file_text.h"
 #include "run/restart_interval.h"
@@ -28,6 +29,7 @@
 
 namespace rheo {
 namespace {
+using test_support::TempDir;
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
@@ -62,22 +64,6 @@ InputError file_error_of(const std::string& path) {
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
-
-class TempDir {
- public:
-  TempDir() {
-    char name[] = "/tmp/rheo-spec-hardening.XXXXXX";
-    path_ = mkdtemp(name);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 // Finding 1: 10^5 levels crashed (a stack overflow in nlohmann's dump) while the error
 // message was built.

@@ -33,3 +33,39 @@ expect_input_error() {
 }
 
 db_fingerprint() { sqlite3 "$1" .dump | sha256sum | cut -d' ' -f1; }
+
+# Starts the single-node Slurm of scripts/slurm-local unless it is running already, and
+# stops it when the test exits if the test started it. Exits 0 with "SKIP" only when Slurm
+# cannot be installed on this machine.
+use_local_slurm() {
+  local slurm="$SRC/scripts/slurm-local" was_running=0
+  export RHEO_SLURM_DIR=${RHEO_SLURM_DIR:-/tmp/rheo-slurm}
+  [ -f "$RHEO_SLURM_DIR/slurmctld.pid" ] &&
+    kill -0 "$(cat "$RHEO_SLURM_DIR/slurmctld.pid")" 2>/dev/null && was_running=1
+  if ! "$slurm" start > "$WORK/slurm-start.out" 2>&1; then
+    if ! command -v slurmctld >/dev/null; then
+      echo "SKIP: Slurm could not be installed here: $(tail -n 3 "$WORK/slurm-start.out")"
+      exit 0
+    fi
+    fail "scripts/slurm-local start failed: $(cat "$WORK/slurm-start.out")"
+  fi
+  [ "$was_running" = 1 ] || trap '"$SRC/scripts/slurm-local" stop >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
+  eval "$("$slurm" env)"
+}
+
+# Waits (up to 2 minutes) until the first point folder under $1 has a shear log with $2
+# thermo rows; sets point_dir to it. $3: files (a glob) to show when it does not happen.
+wait_for_thermo_rows() {
+  local runs=$1 want=$2 rows=0
+  point_dir=
+  for _ in $(seq 1 1200); do
+    point_dir=$(ls -d "$runs"/*/ 2>/dev/null | head -n1 || true)
+    if [ -n "$point_dir" ] && [ -f "$point_dir/run.log" ]; then
+      rows=$(awk '$1 ~ /^[0-9]+$/ && NF >= 10' "$point_dir/run.log" | wc -l)
+      [ "$rows" -ge "$want" ] && return 0
+    fi
+    sleep 0.1
+  done
+  # shellcheck disable=SC2086  # $3 is a glob, expanded now
+  fail "the shear run did not reach $want thermo rows: $(cat ${3:-/dev/null} 2>/dev/null)"
+}

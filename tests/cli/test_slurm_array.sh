@@ -5,21 +5,7 @@
 # Skipped (exit 0, "SKIP") only when Slurm cannot be installed on this machine.
 source "$(dirname "$0")/lib.sh"
 
-slurm="$SRC/scripts/slurm-local"
-export RHEO_SLURM_DIR=${RHEO_SLURM_DIR:-/tmp/rheo-slurm}
-was_running=0
-[ -f "$RHEO_SLURM_DIR/slurmctld.pid" ] && kill -0 "$(cat "$RHEO_SLURM_DIR/slurmctld.pid")" 2>/dev/null &&
-  was_running=1
-if ! "$slurm" start > "$WORK/slurm-start.out" 2>&1; then
-  if ! command -v slurmctld >/dev/null; then
-    echo "SKIP: Slurm could not be installed here: $(tail -n 3 "$WORK/slurm-start.out")"
-    exit 0
-  fi
-  fail "scripts/slurm-local start failed: $(cat "$WORK/slurm-start.out")"
-fi
-# Stop the daemons at the end only if this test started them.
-[ "$was_running" = 1 ] || trap '"$slurm" stop >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
-eval "$("$slurm" env)"
+use_local_slurm
 
 db="$WORK/main campaign.db"   # a space: the script must quote it
 tiny_spec "$WORK/spec.json" slurm6 "[0.40, 0.42, 0.43, 0.44, 0.45, 0.48]" 0.02

@@ -7,20 +7,7 @@
 # only when Slurm cannot be installed on this machine.
 source "$(dirname "$0")/lib.sh"
 
-slurm="$SRC/scripts/slurm-local"
-export RHEO_SLURM_DIR=${RHEO_SLURM_DIR:-/tmp/rheo-slurm}
-was_running=0
-[ -f "$RHEO_SLURM_DIR/slurmctld.pid" ] && kill -0 "$(cat "$RHEO_SLURM_DIR/slurmctld.pid")" 2>/dev/null &&
-  was_running=1
-if ! "$slurm" start > "$WORK/slurm-start.out" 2>&1; then
-  if ! command -v slurmctld >/dev/null; then
-    echo "SKIP: Slurm could not be installed here: $(tail -n 3 "$WORK/slurm-start.out")"
-    exit 0
-  fi
-  fail "scripts/slurm-local start failed: $(cat "$WORK/slurm-start.out")"
-fi
-[ "$was_running" = 1 ] || trap '"$slurm" stop >/dev/null 2>&1 || true; rm -rf "$WORK"' EXIT
-eval "$("$slurm" env)"
+use_local_slurm
 
 cat > "$WORK/spec.json" <<'JSON'
 {"name": "slurmstop", "base": {"a_over_L": 0.068, "stiffness_number": 1e-4,
@@ -40,16 +27,8 @@ wait_for_job() {  # $1 = job id; waits until it has left the queue
   > "$WORK/submit.out" 2>&1 || fail "array: $(cat "$WORK/submit.out")"
 job=$(tail -n 1 "$WORK/submit.out")
 grep -q -- "--signal=B:TERM@120" "$db.tasks/array.sbatch" || fail "no --signal in the script"
-rows=0
-for _ in $(seq 1 1200); do
-  dir=$(ls -d "$WORK/main.runs"/*/ 2>/dev/null | head -n1 || true)
-  if [ -n "$dir" ] && [ -f "$dir/run.log" ]; then
-    rows=$(awk '$1 ~ /^[0-9]+$/ && NF >= 10' "$dir/run.log" | wc -l)
-    [ "$rows" -ge 15 ] && break
-  fi
-  sleep 0.1
-done
-[ "$rows" -ge 15 ] || fail "the shear run did not start: $(cat "$db.tasks/logs/"* 2>/dev/null)"
+wait_for_thermo_rows "$WORK/main.runs" 15 "$db.tasks/logs/*"
+dir=$point_dir
 scancel --batch --signal=TERM "$job" || fail "scancel"
 wait_for_job "$job"
 log=$(cat "$db.tasks/logs/"*)

@@ -16,22 +16,13 @@ JSON
 # Starts `run` on db $1 in the background (output $WORK/$2.out), waits until its shear
 # log has 15 thermo rows, then sends signal $3. Sets `status` to the exit status.
 interrupt_run() {
-  local db=$1 name=$2 signal=$3 dir= rows=0
+  local db=$1 name=$2 signal=$3
   "$BIN" run "$WORK/spec.json" --db "$db" > "$WORK/$name.out" 2>&1 &
   local pid=$!
-  for _ in $(seq 1 1200); do
-    dir=$(ls -d "${db%.db}.runs"/*/ 2>/dev/null | head -n1 || true)
-    if [ -n "$dir" ] && [ -f "$dir/run.log" ]; then
-      rows=$(awk '$1 ~ /^[0-9]+$/ && NF >= 10' "$dir/run.log" | wc -l)
-      [ "$rows" -ge 15 ] && break
-    fi
-    sleep 0.1
-  done
-  [ "$rows" -ge 15 ] || fail "$name: the shear run did not start: $(cat "$WORK/$name.out")"
+  wait_for_thermo_rows "${db%.db}.runs" 15 "$WORK/$name.out"
   kill -"$signal" "$pid"
   status=0
   wait "$pid" || status=$?
-  point_dir=$dir
 }
 
 db="$WORK/term.db"
