@@ -35,8 +35,8 @@ namespace rheo::cli {
 namespace {
 
 // Fallback cost when no done point of the same size was measured: particle-steps per
-// core-second of the shear stage with lubricate/bmpoly on this kind of machine
-// (docs/benchmarks.md: ~21 000-28 000 steps/s at N = 200, ~3 000-6 000 at N = 2000).
+// core-second of a worker's shear stage with lubricate/bmpoly on this kind of machine
+// (~21 000-28 000 steps/s at N = 200, ~3 000-6 000 at N = 2000; docs/scaling.md).
 constexpr double kParticleStepsPerCoreSecond = 5e6;
 
 std::string run_and_capture(const std::string& command, int& status) {
