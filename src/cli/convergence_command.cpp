@@ -34,6 +34,7 @@
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 #include "store/db_path.h"
+#include "store/query_result.h"
 #include "store/read_only_query.h"
 
 namespace fs = std::filesystem;
@@ -106,12 +107,6 @@ std::vector<Rung> ladder(const DimensionlessPoint& base) {
   return rungs;
 }
 
-double number(const QueryValue& v) {
-  if (const auto* d = std::get_if<double>(&v)) return *d;
-  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
-  return NAN;
-}
-
 }  // namespace
 
 int convergence_command(const ConvergenceArgs& args) {
@@ -178,12 +173,13 @@ int convergence_command(const ConvergenceArgs& args) {
     const auto& row = q.rows.front();
     r.done = std::holds_alternative<std::string>(row[4]) &&
              std::get<std::string>(row[4]) == "done";
-    r.eta_r = number(row[0]);
-    r.eta_r_err = number(row[1]);
+    r.eta_r = number_value(row[0]);
+    r.eta_r_err = number_value(row[1]);
     // Cost of the shear run alone: the creation stage is the same for every rung that
     // shares a packing, and would dominate a short ladder.
-    const double creation = number(row[5]);
-    r.cost = (number(row[2]) - (std::isfinite(creation) ? creation : 0.0)) / number(row[3]);
+    const double creation = number_value(row[5]);
+    r.cost = (number_value(row[2]) - (std::isfinite(creation) ? creation : 0.0)) /
+             number_value(row[3]);
   }
   // Errors against each axis's finest rung, Pareto front, recommendation: pure, in
   // analysis/convergence_report.h.
