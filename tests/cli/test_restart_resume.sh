@@ -42,9 +42,5 @@ run_steps=$(awk '$1 == "run" {print $2}' "$dir/in.run")
 
 "$BIN" run "$WORK/spec.json" --db "$WORK/ref.db" --restart-every 0 --quiet > /dev/null ||
   fail "reference run"
-a=$(sqlite3 "$db" "SELECT printf('%.17g', eta_r) FROM results")
-b=$(sqlite3 "$WORK/ref.db" "SELECT printf('%.17g', eta_r) FROM results")
-awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
-  printf "eta_r resumed %s, uninterrupted %s, relative difference %.2g\n", a, b, d; exit !(d <= 1e-5) }' ||
-  fail "resumed eta_r differs"
+expect_resumed_eta_r "$db" "$WORK/ref.db" "resumed"
 echo "PASS: killed point resumed from its restart file"

@@ -45,14 +45,11 @@ rm -f "$db.tasks/logs/"*
   > "$WORK/resubmit.out" 2>&1 || fail "resubmit: $(cat "$WORK/resubmit.out")"
 wait_for_job "$(tail -n 1 "$WORK/resubmit.out")"
 "$BIN" merge --db "$db" > /dev/null || fail "merge after the resubmit"
-grep -q "resuming from the restart file of step $step" "$dir/worker.out" "$db.tasks/logs/"* ||
-  grep -q "read_restart" "$dir/run.log" || fail "the resubmitted task did not resume"
+# The task runs --quiet: its shear log tells that it resumed.
+grep -q "read_restart" "$dir/run.log" && [ -f "$dir/run.part1.log" ] ||
+  fail "the resubmitted task did not resume: $(ls "$dir")"
 [ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")" -eq 1 ] || fail "not done once"
 
 "$BIN" run "$WORK/spec.json" --db "$WORK/ref.db" --quiet > /dev/null || fail "reference run"
-a=$(sqlite3 "$db" "SELECT printf('%.17g', eta_r) FROM results WHERE status = 'done'")
-b=$(sqlite3 "$WORK/ref.db" "SELECT printf('%.17g', eta_r) FROM results")
-awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
-  printf "eta_r stopped and resubmitted %s, uninterrupted %s, relative difference %.2g\n", a, b, d
-  exit !(d <= 1e-5) }' || fail "eta_r after the resubmit differs"
+expect_resumed_eta_r "$db" "$WORK/ref.db" "stopped and resubmitted"
 echo "PASS: Slurm's stop, then the resubmit, continues the point"

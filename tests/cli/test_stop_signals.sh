@@ -42,11 +42,7 @@ echo "ok: SIGTERM -> exit 143, restart.$step written, row: $error"
 grep -q "resuming from the restart file of step $step" "$WORK/again.out" ||
   fail "did not resume from step $step: $(cat "$WORK/again.out")"
 "$BIN" run "$WORK/spec.json" --db "$WORK/ref.db" --quiet > /dev/null || fail "reference run"
-a=$(sqlite3 "$db" "SELECT printf('%.17g', eta_r) FROM results")
-b=$(sqlite3 "$WORK/ref.db" "SELECT printf('%.17g', eta_r) FROM results")
-awk -v a="$a" -v b="$b" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d;
-  printf "eta_r after SIGTERM and rerun %s, uninterrupted %s, relative difference %.2g\n", a, b, d
-  exit !(d <= 1e-5) }' || fail "eta_r after the interruption differs"
+expect_resumed_eta_r "$db" "$WORK/ref.db" "after SIGTERM and rerun"
 
 for signal in HUP:129 INT:130; do
   name=${signal%%:*}
