@@ -10,7 +10,7 @@ namespace rheo {
 
 // "\n", "\r", "\t" as those two-character escapes, other bytes below 0x20 and 0x7f as
 // "\xHH"; everything else (UTF-8 included) unchanged. Longer than max_length bytes: cut
-// there (at a character boundary) with "... (N bytes)" appended.
+// by shortened() below.
 std::string printable_text(std::string_view text, std::size_t max_length = 1000);
 
 // Longest field or value an InputError keeps, in bytes: a spec may hold megabytes in one
