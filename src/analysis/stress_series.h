@@ -2,6 +2,7 @@
 // The stress time series of one shear run, as LAMMPS printed it (pressure tensor of
 // `compute pressure NULL pair`, i.e. minus the particle stress).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,11 @@ struct StressSample {
   std::int64_t step = 0;
   double time = 0;                  // LAMMPS time since the start of the shear run
   std::array<double, 6> pressure{}; // P_xx, P_yy, P_zz, P_xy, P_xz, P_yz
+  // Outputs of fix rheo/control (docs/spec.md, "Control"); NaN in a run without it (the
+  // imposed rate at fixed volume: strain = rate x time, phi constant).
+  double strain = NAN;           // shear strain accumulated by the fix, f_<fix>[5]
+  double shear_rate = NAN;       // the shear rate at this step, f_<fix>[1]
+  double volume_fraction = NAN;  // particle volume / box volume, f_<fix>[3]
 };
 
 struct StressSeries {

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "spec/control_mode.h"
+
 namespace rheo {
 
 struct DimensionlessPoint {
@@ -31,6 +33,11 @@ struct DimensionlessPoint {
   bool allow_unstable = false;  // accept an explicit timestep above the stability limit
   double target_error = 0;      // relative std error of eta_r to stop at; 0 = fixed strain
   double max_strain = 0;        // cap on the strain with target_error; 0 = 10 x strain
+  // Control (docs/spec.md, "Control"). Targets of the other modes stay 0.
+  ControlMode control = ControlMode::rate;
+  double viscous_number = 0;           // pressure: J = eta_f gamma_dot / P_yy
+  double stress_stiffness_number = 0;  // stress: (sigma / eta_f) sqrt(rho a^3 / k_n)
+  double stress_stokes_number = 0;     // stress: rho sigma a^2 / eta_f^2
 };
 
 }  // namespace rheo
