@@ -50,6 +50,12 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   if (p.creation_time) all["creation_time"] = canonical_real(*p.creation_time);
   if (p.target_error != 0) all["target_error"] = canonical_real(p.target_error);
   if (p.max_strain != 0) all["max_strain"] = canonical_real(p.max_strain);
+  if (p.control != ControlMode::rate) all["control"] = fmt::format("\"{}\"", to_string(p.control));
+  if (p.viscous_number != 0) all["viscous_number"] = canonical_real(p.viscous_number);
+  if (p.stress_stiffness_number != 0)
+    all["stress_stiffness_number"] = canonical_real(p.stress_stiffness_number);
+  if (p.stress_stokes_number != 0)
+    all["stress_stokes_number"] = canonical_real(p.stress_stokes_number);
   std::string text = "{";
   for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
@@ -69,8 +75,10 @@ std::string point_hash(const DimensionlessPoint& point) {
 nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   nlohmann::ordered_json j;
   j["a_over_L"] = p.a_over_L;
-  j["stiffness_number"] = p.stiffness_number;
-  j["stokes_number"] = p.stokes_number;
+  if (p.control != ControlMode::stress) {  // stress points have theirs on the stress scale
+    j["stiffness_number"] = p.stiffness_number;
+    j["stokes_number"] = p.stokes_number;
+  }
   j["mu"] = p.mu;
   j["phi"] = p.phi;
   j["strain"] = p.strain;
@@ -90,6 +98,10 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   if (p.allow_unstable) j["allow_unstable"] = true;
   if (p.target_error != 0) j["target_error"] = p.target_error;
   if (p.max_strain != 0) j["max_strain"] = p.max_strain;
+  if (p.control != ControlMode::rate) j["control"] = to_string(p.control);
+  if (p.viscous_number != 0) j["viscous_number"] = p.viscous_number;
+  if (p.stress_stiffness_number != 0) j["stress_stiffness_number"] = p.stress_stiffness_number;
+  if (p.stress_stokes_number != 0) j["stress_stokes_number"] = p.stress_stokes_number;
   return j;
 }
 
