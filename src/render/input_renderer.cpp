@@ -1,5 +1,7 @@
 #include "render/input_renderer.h"
 
+#include "render/control_commands.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -63,6 +65,7 @@ bool is_generated_line(const std::string& name, const std::string& text) {
       " 0 0\nfix 3 all deform 1 x final 0 " + num + " y final 0 " + num + " z final 0 " +
       num + " remap x\nrun [1-9][0-9]*\nunfix 3\nrun [0-9]+");
   if (name == "compress_commands") return text.empty() || std::regex_match(text, compress);
+  if (name == "shear_fix_command") return is_shear_fix_command(text);
   return false;
 }
 
@@ -107,6 +110,7 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"h_min", real(s.h_min)},
       {"h_cut", real(s.h_cut)},
       {"shear_rate", real(s.shear_rate)},
+      {"shear_fix_command", shear_fix_command(s, point)},
       {"create_timestep", real(s.create_timestep)},
       {"create_steps", integer(s.create_steps)},
       {"create_thermo_every", integer(s.create_thermo_every)},

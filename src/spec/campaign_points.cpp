@@ -73,6 +73,58 @@ struct PointProblem {
   std::optional<std::string> value;  // the value to quote, when not the key's own
 };
 
+// The target keys of each control mode: a point sets exactly those of its own mode.
+struct ControlKey {
+  const char* key;
+  bool rate, stress, pressure;  // used by that mode
+};
+constexpr ControlKey kControlKeys[] = {
+    {"stiffness_number", true, false, true},
+    {"stokes_number", true, false, true},
+    {"viscous_number", false, false, true},
+    {"stress_stiffness_number", false, true, false},
+    {"stress_stokes_number", false, true, false},
+};
+
+double control_value(const DimensionlessPoint& p, const std::string& key) {
+  if (key == "stiffness_number") return p.stiffness_number;
+  if (key == "stokes_number") return p.stokes_number;
+  if (key == "viscous_number") return p.viscous_number;
+  if (key == "stress_stiffness_number") return p.stress_stiffness_number;
+  return p.stress_stokes_number;
+}
+
+bool used_by(const ControlKey& k, ControlMode mode) {
+  return mode == ControlMode::rate ? k.rate : mode == ControlMode::stress ? k.stress : k.pressure;
+}
+
+// A missing target of the point's mode, or a target of another mode (its ranges exclude
+// 0, so 0 is "not given").
+void check_control_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                        const std::vector<std::size_t>& index) {
+  const char* mode = to_string(point.control);
+  for (const ControlKey& k : kControlKeys) {
+    const double value = control_value(point, k.key);
+    const std::string field = source_field(spec, index, k.key);
+    if (used_by(k, point.control) && value == 0) {
+      const std::string where =
+          point.control == ControlMode::rate ? "" : fmt::format(" with control \"{}\"", mode);
+      throw InputError(field, "(missing)",
+                       fmt::format("required key '{}' is missing{}; set it in base or sweep",
+                                   k.key, where));
+    }
+    if (!used_by(k, point.control) && value != 0) {
+      std::string modes;
+      for (ControlMode m : {ControlMode::rate, ControlMode::stress, ControlMode::pressure})
+        if (used_by(k, m)) modes += (modes.empty() ? "\"" : "\" or \"") + std::string(to_string(m));
+      throw InputError(field, fmt::format("{}", value),
+                       fmt::format("is a target of control {}\", not of this point's control "
+                                   "\"{}\"; remove it or set \"control\"",
+                                   modes, mode));
+    }
+  }
+}
+
 // A positive, finite double that is not subnormal (a subnormal one has lost digits, and
 // its reciprocal is infinite).
 bool is_positive_normal(double x) { return x > 0 && std::isnormal(x); }
@@ -115,15 +167,32 @@ std::optional<PointProblem> point_problem(const DimensionlessPoint& point) {
     return PointProblem{"a_over_L", fmt::format("the box length {} is not a usable number",
                                                 settings.box_length)};
   }
+  const bool stress = point.control == ControlMode::stress;
+  if (stress && !(is_positive_normal(settings.stress_rate_scale) &&
+                  is_positive_normal(settings.arrest_shear_rate) &&
+                  is_positive_normal(settings.target_stress))) {
+    return PointProblem{"stress_stiffness_number",
+                        fmt::format("the stress's rate scale sigma / eta_f = {} is not a "
+                                    "usable positive number",
+                                    settings.stress_rate_scale),
+                        false, std::nullopt};
+  }
+  if (point.control == ControlMode::pressure && !is_positive_normal(settings.target_pressure)) {
+    return PointProblem{"viscous_number",
+                        fmt::format("the target pressure eta_f gamma_dot / J = {} is not a "
+                                    "positive normal double",
+                                    settings.target_pressure),
+                        false, std::nullopt};
+  }
   if (!is_positive_normal(settings.shear_rate)) {
-    return PointProblem{"stiffness_number",
+    return PointProblem{stress ? "stress_stiffness_number" : "stiffness_number",
                         fmt::format("the shear rate gamma_dot = {} is not a positive normal "
                                     "double",
                                     settings.shear_rate)};
   }
   if (!is_positive_normal(settings.fluid_viscosity) ||
       !is_positive_normal(settings.drag_coefficient)) {
-    return PointProblem{"stokes_number",
+    return PointProblem{stress ? "stress_stokes_number" : "stokes_number",
                         fmt::format("the fluid viscosity eta_f = {} is not a positive normal "
                                     "double",
                                     settings.fluid_viscosity)};
@@ -334,6 +403,7 @@ std::string value_text(const DimensionlessPoint& point, const std::string& key) 
 
 void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                     const std::vector<std::size_t>& index) {
+  check_control_keys(spec, point, index);
   const auto problem = point_problem(point);
   if (!problem) return;
   const auto field = [&](const std::string& key) { return source_field(spec, index, key); };

@@ -45,8 +45,22 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
 
   s.k_t = point.kt_over_kn * s.k_n;
   s.mu = point.mu;
-  s.shear_rate = point.stiffness_number * std::sqrt(s.k_n / (s.density * std::pow(a, 3)));
-  s.fluid_viscosity = s.density * s.shear_rate * a * a / point.stokes_number;
+  const double contact_frequency = std::sqrt(s.k_n / (s.density * std::pow(a, 3)));
+  s.control = point.control;
+  if (point.control == ControlMode::stress) {
+    // The stress numbers name sigma through the rate a Newtonian fluid would have at it.
+    s.stress_rate_scale = point.stress_stiffness_number * contact_frequency;
+    s.fluid_viscosity = s.density * s.stress_rate_scale * a * a / point.stress_stokes_number;
+    s.target_stress = s.fluid_viscosity * s.stress_rate_scale;
+    const double guess = std::pow(1 - std::min(point.phi, 0.95 * kGuessJammingPhi) /
+                                          kGuessJammingPhi, 2);
+    s.shear_rate = s.stress_rate_scale * guess;
+    s.max_shear_rate = kMaxRateOverScale * s.stress_rate_scale;
+    s.arrest_shear_rate = kArrestRateOverScale * s.stress_rate_scale;
+  } else {
+    s.shear_rate = point.stiffness_number * contact_frequency;
+    s.fluid_viscosity = s.density * s.shear_rate * a * a / point.stokes_number;
+  }
   s.drag_coefficient = 6 * kPi * s.fluid_viscosity * a;
   s.drag_scale_large = s.radius_large / a;  // Stokes drag grows linearly with radius
   s.h_min = point.h_min * a;
@@ -91,8 +105,27 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
     s.settle_steps = saturating_round(kSettleFraction * s.create_duration / s.create_timestep);
   }
 
+  if (point.control == ControlMode::stress) {
+    s.control_time = std::max(kStressControlStrain / s.stress_rate_scale,
+                              kControlDragTimes * s.drag_time);
+    s.control_every = kControlEverySteps;
+  } else if (point.control == ControlMode::pressure) {
+    s.target_pressure = s.fluid_viscosity * s.shear_rate / point.viscous_number;
+    s.control_time = kPressureControlStrain / s.shear_rate;
+    s.max_dilation_rate = kMaxDilationPerStrain * s.shear_rate;
+    s.max_controlled_phi = kMaxControlledPhi;
+    s.control_every = kControlEverySteps;
+  }
+
   const double strain_per_step = s.shear_rate * s.timestep;
   s.run_steps = saturating_round(point.strain / strain_per_step);
+  if (point.control == ControlMode::stress) {
+    // The rate is an output: the run ends when fix rheo/control has accumulated `strain`
+    // (fix halt in in.run), at the latest after the steps of that strain at the arrest rate.
+    constexpr double kMaxRunSteps = 2147483647.0;  // LAMMPS's `run N` is an int
+    s.run_steps = saturating_round(
+        std::min(kMaxRunSteps, point.strain / (s.arrest_shear_rate * s.timestep)));
+  }
   s.thermo_every =
       std::max<std::int64_t>(1, saturating_round(kStressOutputStrain / strain_per_step));
 

@@ -34,6 +34,27 @@ inline constexpr double kCreationContactFraction = 1.0 / 50;
 // Largest contact overlap (units of the small radius a) a created packing may keep.
 inline constexpr double kMaxCreationOverlap = 0.01;
 
+// fix rheo/control (docs/control.md). Imposed stress: the controller relaxes ln(gamma_dot)
+// by (1 - sigma/sigma_t) over kStressControlStrain / (sigma_t / eta_f), i.e. one strain of a
+// Newtonian fluid at that stress (but never faster than kControlDragTimes particle drag
+// times, so the stress has followed the last rate change); it starts from the rate of a
+// Maron-Pierce guess with phi_J = kGuessJammingPhi, is capped at kMaxRateOverScale
+// sigma/eta_f (pair eta_r = 0.1: a target below that is unreachable) and arrested below
+// kArrestRateOverScale sigma/eta_f.
+inline constexpr double kStressControlStrain = 1.0;
+inline constexpr double kControlDragTimes = 20.0;
+inline constexpr double kGuessJammingPhi = 0.64;
+inline constexpr double kMaxRateOverScale = 10.0;
+inline constexpr double kArrestRateOverScale = 1e-4;
+// Imposed pressure: d ln L_y / dt = (P_yy/P_t - 1) / (kPressureControlStrain / gamma_dot),
+// at most kMaxDilationPerStrain per unit strain, the box never denser than
+// kMaxControlledPhi (no flowing state is denser than random close packing).
+inline constexpr double kPressureControlStrain = 5.0;
+inline constexpr double kMaxDilationPerStrain = 0.1;
+inline constexpr double kMaxControlledPhi = 0.70;
+// Steps between two controller updates (and stress evaluations).
+inline constexpr std::int64_t kControlEverySteps = 10;
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point);
 
 }  // namespace rheo

@@ -2,6 +2,8 @@
 // The LAMMPS quantities that realise one DimensionlessPoint (see lammps_mapping.h).
 #include <cstdint>
 
+#include "spec/control_mode.h"
+
 namespace rheo {
 
 struct LammpsSettings {
@@ -20,7 +22,9 @@ struct LammpsSettings {
 
   double k_t = 0;
   double mu = 0;
-  double shear_rate = 0;       // erate of fix deform
+  // erate of fix deform; under stress control the starting rate of fix rheo/control, the
+  // rate its step counts and output interval are planned with (lammps_mapping.h).
+  double shear_rate = 0;
   double fluid_viscosity = 0;  // eta_f
   double drag_coefficient = 0; // 6 pi eta_f a (fix viscous in the creation stage)
   double drag_scale_large = 0; // fix viscous scale for type 1 (= size_ratio)
@@ -46,6 +50,17 @@ struct LammpsSettings {
   std::int64_t settle_steps = 0;
   std::int64_t run_steps = 0;
   std::int64_t thermo_every = 0;  // output interval of the stress, in steps
+  // fix rheo/control (docs/control.md); all 0 under control "rate".
+  ControlMode control = ControlMode::rate;
+  double target_stress = 0;      // sigma_xy held under "stress" (= -P_xy)
+  double stress_rate_scale = 0;  // sigma / eta_f: the rate of a Newtonian fluid at sigma
+  double max_shear_rate = 0;     // "stress": the controller's cap; reaching it fails the point
+  double arrest_shear_rate = 0;  // "stress": below it the flow has arrested
+  double target_pressure = 0;    // P_yy held under "pressure"
+  double max_dilation_rate = 0;  // "pressure": largest |d ln L_y / dt|
+  double max_controlled_phi = 0; // "pressure": the box never compresses beyond it
+  double control_time = 0;       // the controller's time constant
+  std::int64_t control_every = 0;  // steps between controller updates
   std::int64_t seed_large = 0;    // create_atoms seed of type 1
   std::int64_t seed_small = 0;    // create_atoms seed of type 2
 };

@@ -41,9 +41,10 @@ const std::vector<ParameterKey>& parameter_keys() {
   static const std::vector<ParameterKey> keys = {
       {"a_over_L", K::real, true, 0, true, kInf, false,
        "small-particle radius over box length"},
-      {"stiffness_number", K::real, true, 0, true, kInf, false,
+      // Required by control "rate" and "pressure" (campaign_points.cpp checks per point).
+      {"stiffness_number", K::real, false, 0, true, kInf, false,
        "shear rate in units of the contact frequency sqrt(k_n / rho a^3)"},
-      {"stokes_number", K::real, true, 0, true, kInf, false,
+      {"stokes_number", K::real, false, 0, true, kInf, false,
        "rho gamma_dot a^2 / eta_f; it sets the fluid viscosity"},
       {"mu", K::real, true, 0, false, kInf, false, "friction coefficient"},
       {"phi", K::real, true, 0, true, kMaxPhi, true,
@@ -74,8 +75,22 @@ const std::vector<ParameterKey>& parameter_keys() {
        "relative standard error of eta_r at which the shear run stops, 0 for none"},
       {"max_strain", K::real, false, 0, false, kInf, false,
        "largest total strain with target_error, 0 for 10 x strain"},
+      {"control", K::choice, false, 0, false, 2, false,
+       "what the rheometer holds: \"rate\", \"stress\" or \"pressure\""},
+      {"viscous_number", K::real, false, 0, true, kInf, false,
+       "imposed-pressure target J = eta_f gamma_dot / P_yy"},
+      {"stress_stiffness_number", K::real, false, 0, true, kInf, false,
+       "imposed stress in units of the contact scale: (sigma / eta_f) sqrt(rho a^3 / k_n)"},
+      {"stress_stokes_number", K::real, false, 0, true, kInf, false,
+       "imposed stress in units of the fluid's: rho sigma a^2 / eta_f^2"},
   };
   return keys;
+}
+
+const std::vector<std::string>& choice_names(const ParameterKey& key) {
+  static const std::vector<std::string> control = {"rate", "stress", "pressure"};
+  static const std::vector<std::string> none;
+  return std::string(key.name) == "control" ? control : none;
 }
 
 std::vector<std::string> parameter_key_names() {
@@ -141,6 +156,17 @@ ParameterValue parse_parameter_value(const ParameterKey& key,
     if (json.get<std::string>() == "auto") return std::nullopt;
     throw InputError(field, text, "must be a number > 0 or \"auto\"");
   }
+  if (key.kind == ParameterKind::choice) {
+    const auto& names = choice_names(key);
+    if (json.is_string()) {
+      const std::string name = json.get<std::string>();
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (name == names[i]) return static_cast<double>(i);
+    }
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    throw InputError(field, text, fmt::format("must be one of {} ({})", list, key.why));
+  }
   if (key.kind == ParameterKind::boolean) {
     if (json.is_boolean()) return json.get<bool>() ? 1.0 : 0.0;
     throw InputError(field, text, fmt::format("must be true or false, not a {}",
@@ -186,6 +212,10 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "allow_unstable") point.allow_unstable = x != 0;
   else if (key == "target_error") point.target_error = x;
   else if (key == "max_strain") point.max_strain = x;
+  else if (key == "control") point.control = static_cast<ControlMode>(static_cast<int>(x));
+  else if (key == "viscous_number") point.viscous_number = x;
+  else if (key == "stress_stiffness_number") point.stress_stiffness_number = x;
+  else if (key == "stress_stokes_number") point.stress_stokes_number = x;
   else throw std::logic_error("set_parameter: no key " + key);
 }
 

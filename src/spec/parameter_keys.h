@@ -15,6 +15,7 @@ enum class ParameterKind {
   integer,       // JSON number with an integral value
   real_or_auto,  // finite JSON number or the string "auto" (timestep)
   boolean,       // JSON true or false (held as 1 or 0)
+  choice,        // one of the names of choice_names(key) (held as its index)
 };
 
 // One value of a key: a number, or empty for "auto". Integers are below 2^31 in magnitude
@@ -33,6 +34,8 @@ struct ParameterKey {
 };
 
 const std::vector<ParameterKey>& parameter_keys();
+// The names a choice key accepts, in index order ("control": rate, stress, pressure).
+const std::vector<std::string>& choice_names(const ParameterKey& key);
 std::vector<std::string> parameter_key_names();
 const ParameterKey* find_parameter_key(const std::string& name);  // nullptr if unknown
 
