@@ -29,8 +29,8 @@ std::string check_input(const ReversalInput& in, const ReversalOptions& o) {
     return "steady eta_r error must be finite and non-negative";
   if (in.eta_r.empty()) return "no replica";
   const std::size_t n = in.strain.size();
-  if (n < std::max<std::size_t>(o.min_samples, 4))
-    return fmt::format("{} samples, at least {} needed", n, std::max<std::size_t>(o.min_samples, 4));
+  const std::size_t min_samples = std::max<std::size_t>(o.min_samples, 4);
+  if (n < min_samples) return fmt::format("{} samples, at least {} needed", n, min_samples);
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(in.strain[i])) return fmt::format("strain of sample {} is not finite", i);
     if (i > 0 && !(in.strain[i] > in.strain[i - 1]))
