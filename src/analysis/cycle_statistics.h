@@ -25,7 +25,8 @@ CycleStatistic cycle_statistic(const std::vector<double>& values);
 
 struct TransientCycles {
   std::size_t n_dropped = 0;  // leading cycles judged transient
-  bool at_limit = false;      // still transient when only min_reference cycles were left
+  bool at_limit = false;      // no cycle passed: still transient with min_reference left,
+                              // or too few cycles (<= min_reference) to test at all
 };
 
 // Cycle c is transient when, in any of the series, it differs from the mean of the later
