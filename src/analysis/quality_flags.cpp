@@ -8,7 +8,7 @@ namespace {
 
 constexpr QualityFlag kAllFlags[] = {QualityFlag::kNoPlateau, QualityFlag::kErrorUncertain,
                                      QualityFlag::kSoftContacts, QualityFlag::kInertia,
-                                     QualityFlag::kFewParticles};
+                                     QualityFlag::kFewParticles, QualityFlag::kArrested};
 
 bool above(double value, double threshold) { return std::isfinite(value) && value > threshold; }
 
@@ -49,6 +49,7 @@ std::string to_string(QualityFlag flag) {
     case QualityFlag::kSoftContacts: return "soft_contacts";
     case QualityFlag::kInertia: return "inertia";
     case QualityFlag::kFewParticles: return "few_particles";
+    case QualityFlag::kArrested: return "arrested";
   }
   return "unknown";
 }

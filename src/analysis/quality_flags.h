@@ -15,6 +15,8 @@ enum class QualityFlag {
   kSoftContacts,    // "soft_contacts": mean overlap > 1 % of a (not the rate-independent limit)
   kInertia,         // "inertia": Stokes number > 0.1
   kFewParticles,    // "few_particles": a/L > 0.1
+  kArrested,        // "arrested": under imposed stress the flow stopped (the stress is
+                    // below the packing's yield stress); the rate's mean is no flow state
 };
 
 using QualityFlags = std::set<QualityFlag>;

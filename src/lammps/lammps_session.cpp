@@ -1,10 +1,12 @@
 #include "lammps/lammps_session.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
 #include "lammps/fix_stop_on_signal.h"
@@ -70,6 +72,13 @@ int LammpsInstance::stopped_by_signal() const {
 double LammpsInstance::compute_scalar(const std::string& id) {
   void* value = lammps_extract_compute(lmp_, id.c_str(), LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR);
   return value ? *static_cast<double*>(value) : 0.0;
+}
+
+double LammpsInstance::fix_vector(const std::string& id, int index) {
+  auto* lmp = static_cast<LAMMPS_NS::LAMMPS*>(lmp_);
+  const int ifix = lmp->modify->find_fix(id);
+  if (ifix < 0 || !lmp->modify->fix[ifix]->vector_flag) return NAN;
+  return lmp->modify->fix[ifix]->compute_vector(index);
 }
 
 long long LammpsInstance::current_step() const {

@@ -34,6 +34,8 @@ class LammpsInstance {
   int stopped_by_signal() const;
   // Global scalar of a compute, evaluated now (call after a run that used it).
   double compute_scalar(const std::string& id);
+  // Element `index` (0-based) of a fix's global vector; NaN when there is no such fix.
+  double fix_vector(const std::string& id, int index);
   long long current_step() const;
   void flush_log();  // the log file's buffered text, so the worker can read it back
 

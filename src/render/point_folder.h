@@ -32,6 +32,8 @@ inline std::string run_log_part_file(int part) {
 // and stderr (which the runner quotes when it fails).
 inline constexpr const char* kCreationRecordFile = "creation.json";
 inline constexpr const char* kStopRecordFile = "stop.json";
+// fix rheo/control's state at the end of the shear run: status, rate, phi, strain.
+inline constexpr const char* kControlRecordFile = "control.json";
 inline constexpr const char* kWorkerOutputFile = "worker.out";
 
 // Restart files: restart.<step> from in.run's `restart N restart.*` or at a stop signal,

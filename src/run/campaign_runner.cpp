@@ -1,6 +1,7 @@
 #include "run/campaign_runner.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <unordered_set>
 
 #include "build_info.h"
+#include "render/control_commands.h"
 #include "render/input_renderer.h"
 #include "render/point_file.h"
 #include "render/point_folder.h"
@@ -51,6 +53,11 @@ struct ActiveWorker {
 
 // Why a worker failed, in the words of LAMMPS when it left any.
 std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
+  if (exit.exited_normally && exit.exit_code == kWorkerControlFailed) {
+    const auto record = nlohmann::json::parse(read_file_text(dir / kControlRecordFile), nullptr,
+                                              false);
+    if (record.is_object() && record.value("reason", "") != "") return record["reason"];
+  }
   for (const char* log : {kRunLogFile, kCreateLogFile}) {
     const auto parsed = parse_lammps_log(read_file_text(dir / log));
     if (parsed.error) {
@@ -357,10 +364,19 @@ class CampaignRun {
                            (static_cast<double>(*steps) - w.last_steps) / since);
       }
       const auto& s = w.record.settings;
-      fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}, {} ({:.0f} s)\n", w.ordinal,
-                 share_.size(), w.record.hash, w.record.point.phi,
-                 static_cast<double>(*steps) * s.timestep * s.shear_rate, w.record.point.strain,
-                 rate, elapsed);
+      // Under control, the measured output: the rate (imposed stress) or phi (pressure).
+      const auto measured_rate = w.progress.value(kControlRateColumn);
+      const auto measured_phi = w.progress.value(kControlPhiColumn);
+      const double strain = w.progress.value(kControlStrainColumn)
+                                .value_or(static_cast<double>(*steps) * s.timestep * s.shear_rate);
+      std::string measured;
+      if (s.control == ControlMode::stress && measured_rate)
+        measured = fmt::format(", shear rate {:.4g}", *measured_rate);
+      if (s.control == ControlMode::pressure && measured_phi)
+        measured = fmt::format(", phi {:.4f}", *measured_phi);
+      fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}{}, {} ({:.0f} s)\n", w.ordinal,
+                 share_.size(), w.record.hash, w.record.point.phi, strain, w.record.point.strain,
+                 measured, rate, elapsed);
       w.last_steps = static_cast<double>(*steps);
       w.last_reading = now;
     }

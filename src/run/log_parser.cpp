@@ -1,5 +1,7 @@
 #include "run/log_parser.h"
 
+#include "render/control_commands.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -243,6 +245,11 @@ StressSeries stress_series_from_log(const ParsedLog& log, const StressLogOptions
       if (b == block) break;
     }
     const auto& first = *rows.front();
+    // fix rheo/control's outputs (render/control_commands.h), when the run has the fix. Its
+    // strain counts from the fix's definition before the shear run, through restarts.
+    const auto rate = block->column_index(kControlRateColumn);
+    const auto phi = block->column_index(kControlPhiColumn);
+    const auto strain = block->column_index(kControlStrainColumn);
     for (const auto* row_pointer : rows) {
       const auto& row = *row_pointer;
       StressSample sample;
@@ -250,6 +257,9 @@ StressSeries stress_series_from_log(const ParsedLog& log, const StressLogOptions
       sample.step = step ? std::llround(row[*step] - first[*step])
                          : std::llround(sample.time / *options.timestep);
       for (std::size_t k = 0; k < 6; ++k) sample.pressure[k] = row[stress[k]];
+      if (rate) sample.shear_rate = row[*rate];
+      if (phi) sample.volume_fraction = row[*phi];
+      if (strain) sample.strain = row[*strain];
       series.samples.push_back(sample);
     }
     return series;

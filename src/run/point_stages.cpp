@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -25,8 +26,10 @@
 #include "analysis/rheology_quantities.h"
 #include "lammps/lammps_session.h"
 #include "lammps/stop_request.h"
+#include "render/control_commands.h"
 #include "render/point_folder.h"
 #include "run/chunk_stopping.h"
+#include "run/control_status.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
 #include "run/worker_exit_status.h"
@@ -82,6 +85,45 @@ int interrupted(LammpsInstance& lmp, int rank, int signal) {
   return kWorkerInterrupted;
 }
 
+// fix rheo/control's state now (f_2[1..5]); NaN members without the fix.
+struct ControlState {
+  ControlStatus status = ControlStatus::running;
+  double shear_rate = NAN, volume_fraction = NAN, strain = NAN;
+};
+ControlState control_state(LammpsInstance& lmp) {
+  return {control_status_from(lmp.fix_vector(kShearFixId, 3)), lmp.fix_vector(kShearFixId, 0),
+          lmp.fix_vector(kShearFixId, 2), lmp.fix_vector(kShearFixId, 4)};
+}
+
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+// control.json, and the worker's exit status when the controller ended the run: 0 for an
+// arrested flow (a result, flagged), kWorkerControlFailed for a target it cannot hold.
+std::optional<int> record_control(LammpsInstance& lmp, const DimensionlessPoint& point,
+                                  int rank) {
+  const ControlState c = control_state(lmp);
+  const std::string failure =
+      control_failure_reason(c.status, c.shear_rate, c.volume_fraction);
+  if (rank == 0) {
+    write_json(kControlRecordFile, {{"control", to_string(point.control)},
+                                    {"status", to_string(c.status)},
+                                    {"reason", failure},
+                                    {"shear_rate", finite_or_null(c.shear_rate)},
+                                    {"volume_fraction", finite_or_null(c.volume_fraction)},
+                                    {"strain", finite_or_null(c.strain)}});
+    if (c.status != ControlStatus::running)
+      std::printf("control: %s at strain %.4g (shear rate %.4g, phi %.4g)\n",
+                  to_string(c.status), c.strain, c.shear_rate, c.volume_fraction);
+    if (!failure.empty()) std::fprintf(stderr, "%s\n", failure.c_str());
+    std::fflush(stdout);
+  }
+  if (!failure.empty()) return kWorkerControlFailed;
+  if (c.status == ControlStatus::arrested) return 0;
+  return std::nullopt;
+}
+
 }  // namespace
 
 int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
@@ -123,8 +165,14 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
   LammpsInstance lmp(kRunLogFile, comm);
   lmp.file_stopping_on_signal(input, s.thermo_every);
   if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
+  const bool controlled = point.control != ControlMode::rate;
+  if (controlled) {
+    if (const auto exit = record_control(lmp, point, rank)) return *exit;
+  }
   if (!(point.target_error > 0)) return 0;
   const bool resumed = std::strcmp(input, kResumeInputFile) == 0;
+  // Under imposed stress the chunks run on past the strain at which in.run's fix halt ends it.
+  if (point.control == ControlMode::stress) lmp.command("unfix rheo_halt");
 
   const double max_strain = point.max_strain > 0 ? point.max_strain : 10 * point.strain;
   const double strain_per_step = s.shear_rate * s.timestep;
@@ -137,7 +185,10 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     double next_strain = 0;
     if (rank == 0) {
       const auto series = joined_stress_series(".", s.timestep);
-      strain = series.samples.empty() ? 0 : series.samples.back().step * strain_per_step;
+      strain = series.samples.empty() ? 0
+               : std::isfinite(series.samples.back().strain)
+                   ? series.samples.back().strain  // fix rheo/control's count
+                   : series.samples.back().step * strain_per_step;
       if (auto unstable = instability_reason(series, s)) {
         reason = "unstable";
         decision = 1;
@@ -162,13 +213,21 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     MPI_Bcast(&next_strain, 1, MPI_DOUBLE, 0, comm);
     if (decision) break;
     if (const int signal = any_rank_stop_signal(comm)) return interrupted(lmp, rank, signal);
-    const long long steps = std::max(1LL, std::llround(next_strain / strain_per_step));
+    // Under imposed stress, at the rate the controller holds now.
+    double rate = s.shear_rate;
+    if (point.control == ControlMode::stress && control_state(lmp).shear_rate > 0)
+      rate = control_state(lmp).shear_rate;
+    const long long steps = std::llround(
+        std::clamp(next_strain / (rate * s.timestep), 1.0, 2147483647.0));
     // `pre yes` (the default): fix deform derives its tilt schedule and box rate at setup
     // from this run's first and last step. With `pre no` a chunk kept the schedule of the
     // run before: the tilt jumped back to that run's start and swept it again over this
     // chunk's length (seen with xy in the thermo output).
     lmp.command(fmt::format("run {} post no", steps));
     if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
+    if (controlled) {
+      if (const auto exit = record_control(lmp, point, rank)) return *exit;
+    }
     ++chunks;
   }
   if (rank == 0)

@@ -1,6 +1,7 @@
 #include "run/progress_reader.h"
 
 #include <cctype>
+#include <cstdlib>
 #include <vector>
 
 namespace rheo {
@@ -32,14 +33,29 @@ void LastThermoStep::line(std::string_view text) {
   if (f.empty()) return;
   if (f[0] == "Step") {
     columns_ = f.size();
+    pending_.assign(f.begin(), f.end());
     return;
   }
   if (f.size() >= 2 && f[0] == "Loop" && f[1] == "time") {
     columns_ = 0;
     return;
   }
-  if (columns_ > 0 && f.size() == columns_ && is_integer(f[0]))
+  if (columns_ > 0 && f.size() == columns_ && is_integer(f[0])) {
     step_ = std::stoll(std::string(f[0]));
+    if (!pending_.empty()) header_ = std::move(pending_), pending_.clear();
+    row_.assign(f.begin(), f.end());
+  }
+}
+
+std::optional<double> LastThermoStep::value(std::string_view column) const {
+  for (std::size_t k = 0; k < header_.size() && k < row_.size(); ++k) {
+    if (header_[k] != column) continue;
+    char* end = nullptr;
+    const double x = std::strtod(row_[k].c_str(), &end);
+    if (end && *end == '\0') return x;
+    return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 std::optional<std::int64_t> LogProgress::read() {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rheo {
 
@@ -18,9 +19,15 @@ class LastThermoStep {
  public:
   void line(std::string_view text);  // one complete line, without its newline
   std::optional<std::int64_t> step() const { return step_; }
+  // The newest row's value in the column named `column` (e.g. "f_2[1]", fix rheo/control's
+  // rate), empty when its block has no such column or no row yet.
+  std::optional<double> value(std::string_view column) const;
 
  private:
   std::size_t columns_ = 0;  // of the current block's header; 0 outside a block
+  std::vector<std::string> header_;   // of the block of the newest row
+  std::vector<std::string> pending_;  // of the current block, until its first row
+  std::vector<std::string> row_;      // the newest row's fields
   std::optional<std::int64_t> step_;
 };
 
@@ -30,6 +37,7 @@ class LogProgress {
   explicit LogProgress(std::string path) : path_(std::move(path)) {}
   // Empty while the file does not exist (the packing is still being created).
   std::optional<std::int64_t> read();
+  std::optional<double> value(std::string_view column) const { return last_.value(column); }
 
  private:
   std::string path_;

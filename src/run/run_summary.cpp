@@ -65,11 +65,17 @@ std::optional<std::string> instability_reason(const StressSeries& series,
 void attach_worker_records(PointResult& result, const std::string& point_dir) {
   nlohmann::json record = nlohmann::json::parse(result.analysis_json, nullptr, false);
   if (record.is_discarded()) return;
-  for (const char* name : {"creation", "stop"}) {
+  for (const char* name : {"creation", "stop", "control"}) {
     std::ifstream in(std::filesystem::path(point_dir) / (std::string(name) + ".json"));
     if (!in) continue;
     const auto value = nlohmann::json::parse(in, nullptr, false);
     if (!value.is_discarded()) record[name] = value;
+  }
+  // A flow that arrested under imposed stress (control.json) is flagged, never averaged.
+  if (record.contains("control") && record["control"].value("status", "") == "arrested") {
+    auto flags = analysis::parse_quality_flags(result.quality_flags);
+    flags.insert(analysis::QualityFlag::kArrested);
+    result.quality_flags = analysis::to_string(flags);
   }
   result.analysis_json = record.dump();
 }
