@@ -2,6 +2,7 @@
 
 #include "force.h"
 #include "lammps.h"
+#include "lammps/fix_rheo_control.h"
 #include "lammps/fix_stop_on_signal.h"
 #include "lammps/pair_lubricate_bmpoly_simd.h"
 #include "modify.h"
@@ -14,6 +15,7 @@ namespace rheo {
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
   (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::create_pair_lubricate_bmpoly;
   (*lmp->modify->fix_map)["rheo/stop_on_signal"] = &LAMMPS_NS::FixStopOnSignal::creator;
+  (*lmp->modify->fix_map)["rheo/control"] = &LAMMPS_NS::FixRheoControl::creator;
 }
 
 }  // namespace rheo

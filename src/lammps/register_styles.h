@@ -1,6 +1,6 @@
 #pragma once
 // Registers rheo-campaign's own LAMMPS styles (lubricate/bmpoly,
-// fix rheo/stop_on_signal) in a LAMMPS instance.
+// fix rheo/stop_on_signal, fix rheo/control) in a LAMMPS instance.
 // Must be called for every new instance and again after every `clear`.
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,90 @@
+#pragma once
+// The laws of fix rheo/control (docs/control.md): pure functions of the measured stress,
+// no LAMMPS types, so that tests/test_control_law.cpp checks them on their own.
+#include <algorithm>
+#include <cmath>
+
+namespace rheo::control {
+
+// Largest change of ln(shear rate) in one update: the rate changes by at most 5 % per
+// update, so one noisy stress reading cannot kick the flow far from its state.
+inline constexpr double kMaxLogRateStep = 0.05;
+// Smallest volume fraction the pressure law dilates to: below it the suspension is dilute
+// and the particle pressure no longer sets the volume.
+inline constexpr double kMinVolumeFraction = 0.05;
+// A rate pinned at its cap for this many time constants cannot reach the target stress.
+inline constexpr double kCapTimeConstants = 10.0;
+
+enum Status { kRunning = 0, kArrested = 1, kUnreachable = 2, kPhiOutOfBounds = 3 };
+
+struct StressTarget {
+  double stress;          // target sigma_xy (> 0)
+  double time_constant;   // T (time units)
+  double max_rate;        // cap on the shear rate
+  double arrest_rate;     // below this rate the packing is arrested
+};
+
+struct StressState {
+  double rate;            // shear rate gamma_dot (> 0)
+  double time_at_cap = 0; // time the rate has sat at max_rate without a break
+  Status status = kRunning;
+};
+
+// One update of the stress law after an interval dt_c with measured stress sigma (=
+// -P_xy): ln(rate) += clamp((dt_c / T)(1 - sigma / S), -c, c), then rate <= max_rate.
+// Linearised for a Newtonian response sigma = eta rate, the error of ln(rate) decays by
+// (1 - dt_c / T) per update: as exp(-t / T).
+inline StressState update_stress(const StressTarget& target, StressState state, double sigma,
+                                 double dt_c) {
+  const double step = std::clamp(dt_c / target.time_constant * (1.0 - sigma / target.stress),
+                                 -kMaxLogRateStep, kMaxLogRateStep);
+  state.rate = std::exp(std::log(state.rate) + step);
+  if (state.rate >= target.max_rate) {
+    state.rate = target.max_rate;
+    state.time_at_cap += dt_c;
+  } else {
+    state.time_at_cap = 0;
+  }
+  if (state.status == kRunning) {
+    if (state.rate < target.arrest_rate) state.status = kArrested;
+    else if (state.time_at_cap >= kCapTimeConstants * target.time_constant)
+      state.status = kUnreachable;
+  }
+  return state;
+}
+
+struct PressureTarget {
+  double pressure;        // target P_yy (> 0)
+  double time_constant;   // T (time units)
+  double max_strain_rate; // largest |d ln(L_y) / dt|
+  double max_phi;         // refuse to compress above this volume fraction
+};
+
+// Strain rate of the y extent for a measured P_yy: dilate (> 0) when the particle
+// pressure is above the target, compress when below; |rate| <= max_strain_rate.
+inline double pressure_strain_rate(const PressureTarget& target, double p_yy) {
+  return std::clamp((p_yy / target.pressure - 1.0) / target.time_constant,
+                    -target.max_strain_rate, target.max_strain_rate);
+}
+
+// The volume fraction after an interval dt_c at strain rate eps_yy of the y extent (the
+// x and z extents fixed): phi exp(-eps_yy dt_c).
+inline double volume_fraction_after(double phi, double eps_yy, double dt_c) {
+  return phi * std::exp(-eps_yy * dt_c);
+}
+
+// True when straining at eps_yy for dt_c would compress above max_phi or dilate below
+// kMinVolumeFraction (straining back towards the bounds is allowed).
+inline bool refuses_strain(const PressureTarget& target, double phi, double eps_yy,
+                           double dt_c) {
+  const double next = volume_fraction_after(phi, eps_yy, dt_c);
+  return (eps_yy < 0 && next > target.max_phi) || (eps_yy > 0 && next < kMinVolumeFraction);
+}
+
+// expm1(x) / x, 1 at x = 0: the tilt grows by rate L_y0 tau expm1_ratio(eps tau) while
+// L_y = L_y0 exp(eps tau).
+inline double expm1_ratio(double x) {
+  return x == 0.0 ? 1.0 : std::expm1(x) / x;
+}
+
+}  // namespace rheo::control

@@ -1,0 +1,374 @@
+#include "lammps/fix_rheo_control.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "irregular.h"
+#include "kspace.h"
+#include "modify.h"
+#include "timer.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+namespace control = rheo::control;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char *status_text(int status)
+{
+  switch (status) {
+    case control::kArrested: return "arrested (the shear rate fell below Rarrest)";
+    case control::kUnreachable: return "unreachable (the shear rate sat at Rmax for 10 T)";
+    case control::kPhiOutOfBounds: return "volume fraction out of bounds";
+    default: return "running";
+  }
+}
+
+// Restart record: a tag and version, then the controller's state.
+constexpr double kRestartTag = 16.0e6 + 1;
+constexpr int kRestartSize = 6;
+
+}  // namespace
+
+FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  const std::string usage = "Illegal fix rheo/control command: ";
+  if (narg < 7 || strcmp(arg[3], "every") != 0 || strcmp(arg[5], "stress_compute") != 0)
+    error->all(FLERR, usage + "expected `fix ID all rheo/control every N stress_compute "
+                              "CID rate R | stress S R0 T Rmax Rarrest [pressure P T Emax "
+                              "phi_max]`");
+  if (utils::is_integer(arg[4])) control_every_ = utils::inumeric(FLERR, arg[4], false, lmp);
+  if (!utils::is_integer(arg[4]) || control_every_ <= 0)
+    error->all(FLERR, usage + "every N must be a positive integer, got '{}'", arg[4]);
+  compute_id_ = arg[6];
+
+  // A keyword's positive numbers, each named in the error it gives.
+  auto positive = [&](int iarg, const char *keyword, const char *name) {
+    if (!utils::is_double(arg[iarg]))
+      error->all(FLERR, usage + "{} {} must be a number, got '{}'", keyword, name, arg[iarg]);
+    const double v = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (!(v > 0) || !std::isfinite(v))
+      error->all(FLERR, usage + "{} {} must be positive, got '{}'", keyword, name, arg[iarg]);
+    return v;
+  };
+  // n arguments from arg[first] on.
+  auto need = [&](int first, int n, const char *keyword, const char *names) {
+    if (first + n > narg) error->all(FLERR, usage + "{} expects {}", keyword, names);
+  };
+
+  bool rate_given = false;
+  for (int iarg = 7; iarg < narg;) {
+    if (strcmp(arg[iarg], "rate") == 0) {
+      if (rate_given || stress_mode_) error->all(FLERR, usage + "rate and stress given twice or both");
+      need(iarg + 1, 1, "rate", "R");
+      rate_ = positive(iarg + 1, "rate", "R");
+      rate_given = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "stress") == 0) {
+      if (rate_given || stress_mode_) error->all(FLERR, usage + "rate and stress given twice or both");
+      need(iarg + 1, 5, "stress", "S R0 T Rmax Rarrest");
+      stress_target_.stress = positive(iarg + 1, "stress", "S");
+      rate_ = positive(iarg + 2, "stress", "R0");
+      stress_target_.time_constant = positive(iarg + 3, "stress", "T");
+      stress_target_.max_rate = positive(iarg + 4, "stress", "Rmax");
+      stress_target_.arrest_rate = positive(iarg + 5, "stress", "Rarrest");
+      if (stress_target_.arrest_rate >= stress_target_.max_rate)
+        error->all(FLERR, usage + "stress Rarrest must be below Rmax");
+      if (rate_ > stress_target_.max_rate || rate_ < stress_target_.arrest_rate)
+        error->all(FLERR, usage + "stress R0 must lie in [Rarrest, Rmax]");
+      stress_mode_ = true;
+      iarg += 6;
+    } else if (strcmp(arg[iarg], "pressure") == 0) {
+      if (pressure_mode_) error->all(FLERR, usage + "pressure given twice");
+      need(iarg + 1, 4, "pressure", "P T Emax phi_max");
+      pressure_target_.pressure = positive(iarg + 1, "pressure", "P");
+      pressure_target_.time_constant = positive(iarg + 2, "pressure", "T");
+      pressure_target_.max_strain_rate = positive(iarg + 3, "pressure", "Emax");
+      pressure_target_.max_phi = positive(iarg + 4, "pressure", "phi_max");
+      if (pressure_target_.max_phi >= 1 || pressure_target_.max_phi <= control::kMinVolumeFraction)
+        error->all(FLERR, usage + "pressure phi_max must lie in (0.05, 1), got '{}'", arg[iarg + 4]);
+      pressure_mode_ = true;
+      iarg += 5;
+    } else {
+      error->all(FLERR, usage + "unknown keyword '{}'", arg[iarg]);
+    }
+  }
+  if (!rate_given && !stress_mode_) error->all(FLERR, usage + "one of rate or stress is required");
+
+  if (igroup != 0) error->all(FLERR, usage + "the group must be all");
+  if (!domain->triclinic) error->all(FLERR, usage + "requires a triclinic box (region prism)");
+  if (!domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR, usage + "requires periodic x and y");
+  if (!atom->radius_flag) error->all(FLERR, usage + "requires atom attribute radius (sphere)");
+
+  // Like fix deform ... remap v: the box changes shape (xy) and, with a pressure target,
+  // size (y); atoms are not remapped (restart_pbc), flips migrate them (pre_exchange).
+  box_change |= BOX_CHANGE_XY;
+  if (pressure_mode_) box_change |= BOX_CHANGE_Y;
+  no_change_box = 1;
+  restart_global = 1;
+  restart_pbc = 1;
+  pre_exchange_migrate = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+  irregular_ = new Irregular(lmp);
+
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 0;
+}
+
+FixRheoControl::~FixRheoControl()
+{
+  delete irregular_;
+  // As fix deform: this fix made the box rates non-zero.
+  for (int i = 0; i < 6; i++) domain->h_rate[i] = 0.0;
+  for (int i = 0; i < 3; i++) domain->h_ratelo[i] = 0.0;
+}
+
+Fix *FixRheoControl::creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new FixRheoControl(lmp, narg, arg);
+}
+
+int FixRheoControl::setmask()
+{
+  return PRE_EXCHANGE | END_OF_STEP;
+}
+
+void FixRheoControl::init()
+{
+  const int icompute = modify->find_compute(compute_id_);
+  if (icompute < 0)
+    error->all(FLERR, "Illegal fix rheo/control command: stress_compute {} does not exist",
+               compute_id_);
+  pressure_compute_ = modify->compute[icompute];
+  if (!pressure_compute_->pressflag || !pressure_compute_->vector_flag ||
+      pressure_compute_->size_vector < 6)
+    error->all(FLERR, "Illegal fix rheo/control command: stress_compute {} is not a pressure "
+                      "compute", compute_id_);
+  for (int i = 0; i < modify->nfix; i++)
+    if (modify->fix[i] != this && (utils::strmatch(modify->fix[i]->style, "^deform") ||
+                                   strcmp(modify->fix[i]->style, "rheo/control") == 0))
+      error->all(FLERR, "Fix rheo/control cannot be used with fix {} (both move the box)",
+                 modify->fix[i]->style);
+
+  // Domain::init sets these for fix deform only (by style name); ghost and remapped
+  // velocities then carry h_rate. AtomVec keeps a copy taken in Atom::init, before this.
+  domain->deform_flag = 1;
+  domain->deform_vremap = 1;
+  domain->deform_groupbit = groupbit;
+  atom->avec->init();
+
+  for (int i = 0; i < 6; i++) domain->h_rate[i] = 0.0;
+  for (int i = 0; i < 3; i++) domain->h_ratelo[i] = 0.0;
+  // A constant rate moves the box as fix deform does, from the run's start to its end;
+  // a controlled one from one update to the next.
+  last_control_step_ = update->beginstep;
+  start_segment(update->beginstep,
+                controls() ? next_control_step(update->beginstep) : update->endstep);
+}
+
+void FixRheoControl::setup(int /*vflag*/)
+{
+  double local = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    local += 4.0 / 3.0 * kPi * atom->radius[i] * atom->radius[i] * atom->radius[i];
+  MPI_Allreduce(&local, &particle_volume_, 1, MPI_DOUBLE, MPI_SUM, world);
+  // The stress is tallied on the control steps only (as fix press/berendsen asks).
+  if (controls()) pressure_compute_->addstep(next_control_step(update->ntimestep));
+}
+
+bigint FixRheoControl::next_control_step(bigint step) const
+{
+  return (step / control_every_ + 1) * control_every_;
+}
+
+double FixRheoControl::volume_fraction() const
+{
+  return particle_volume_ / (domain->xprd * domain->yprd * domain->zprd);
+}
+
+// The box rates and the closed form from here: fix deform's ERATE (eps = 0) or, with L_y
+// moving at eps, d(xy)/dt = rate L_y with L_y = L_y0 exp(eps tau) (fix deform's TRATE).
+void FixRheoControl::start_segment(bigint step, bigint horizon)
+{
+  segment_.start_step = step;
+  segment_.horizon_step = horizon;
+  segment_.tilt = domain->xy;
+  segment_.ylo = domain->boxlo[1];
+  segment_.yhi = domain->boxhi[1];
+  const double ly = segment_.yhi - segment_.ylo;
+  const double delt = (horizon - step) * update->dt;
+  // fix deform: tilt_stop = tilt_start + delt*rate*L_y, h_rate = (stop - start) / delt.
+  segment_.tilt_stop = segment_.tilt + delt * rate_ * ly;
+  if (eps_yy_ == 0.0 && delt != 0.0) domain->h_rate[5] = (segment_.tilt_stop - segment_.tilt) / delt;
+  else domain->h_rate[5] = rate_ * ly;
+  domain->h_rate[1] = eps_yy_ * ly;
+  domain->h_ratelo[1] = -0.5 * domain->h_rate[1];
+}
+
+// fix deform's end_of_step for xy (and y trate), in its order of operations.
+void FixRheoControl::move_box(bigint step)
+{
+  const Segment &s = segment_;
+  const double tau = (step - s.start_step) * update->dt;
+  double ylo = domain->boxlo[1], yhi = domain->boxhi[1];
+  if (pressure_mode_ && eps_yy_ != 0.0) {
+    ylo = 0.5 * (s.ylo + s.yhi) - 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
+    yhi = 0.5 * (s.ylo + s.yhi) + 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
+  }
+  double tilt;
+  if (eps_yy_ == 0.0) {
+    double delta = step - s.start_step;
+    if (delta != 0.0) delta /= s.horizon_step - s.start_step;
+    tilt = s.tilt + delta * (s.tilt_stop - s.tilt);
+  } else {
+    tilt = s.tilt + rate_ * (s.yhi - s.ylo) * tau * control::expm1_ratio(eps_yy_ * tau);
+  }
+
+  // Closest to the current tilt modulo the box length (it may have flipped since).
+  const double *h = domain->h;
+  const double denom = domain->boxhi[0] - domain->boxlo[0];
+  const double current = h[5] / h[0];
+  while (tilt / denom - current > 0.0) tilt -= denom;
+  while (tilt / denom - current < 0.0) tilt += denom;
+  if (fabs(tilt / denom - 1.0 - current) < fabs(tilt / denom - current)) tilt -= denom;
+
+  // Flip (`flip yes`): on the next step, before reneighbouring, in pre_exchange().
+  const double xprdinv = 1.0 / denom;
+  if (tilt * xprdinv < -0.5 || tilt * xprdinv > 0.5) {
+    tilt_flip_ = tilt;
+    flipxy_ = 0;
+    if (tilt_flip_ * xprdinv < -0.5) {
+      tilt_flip_ += denom;
+      flipxy_ = 1;
+    }
+    if (tilt_flip_ * xprdinv > 0.5) {
+      tilt_flip_ -= denom;
+      flipxy_ = -1;
+    }
+    flip_ = flipxy_ != 0;
+    if (flip_) next_reneighbor = update->ntimestep + 1;
+  }
+
+  if (pressure_mode_) {
+    domain->boxlo[1] = ylo;
+    domain->boxhi[1] = yhi;
+  }
+  domain->xy = tilt;
+  domain->set_global_box();
+  domain->set_local_box();
+  if (pressure_mode_ && eps_yy_ != 0.0) {
+    domain->h_rate[1] = eps_yy_ * domain->yprd;
+    domain->h_ratelo[1] = -0.5 * domain->h_rate[1];
+    domain->h_rate[5] = rate_ * domain->yprd;
+  }
+  if (force->kspace) force->kspace->setup();
+}
+
+void FixRheoControl::pre_exchange()
+{
+  if (flip_ == 0) return;
+  domain->xy = tilt_flip_;
+  domain->set_global_box();
+  domain->set_local_box();
+  domain->image_flip(flipxy_, 0, 0);
+  double **x = atom->x;
+  imageint *image = atom->image;
+  for (int i = 0; i < atom->nlocal; i++) domain->remap(x[i], image[i]);
+  domain->x2lamda(atom->nlocal);
+  irregular_->migrate_atoms();
+  domain->lamda2x(atom->nlocal);
+  flip_ = 0;
+}
+
+void FixRheoControl::end_of_step()
+{
+  const bigint step = update->ntimestep;
+  move_box(step);
+  strain_ += rate_ * update->dt;
+  if (controls() && step % control_every_ == 0 && status_ == control::kRunning) control(step);
+  if (status_ != control::kRunning) {
+    if (!status_logged_ && comm->me == 0)
+      utils::logmesg(lmp, "fix rheo/control: status {} {} at step {}, the run ends\n", status_,
+                     status_text(status_), step);
+    status_logged_ = true;
+    timer->force_timeout();
+  }
+}
+
+// One controller update from the stress tallied at this step, then a new segment.
+void FixRheoControl::control(bigint step)
+{
+  pressure_compute_->compute_vector();
+  const double *p = pressure_compute_->vector;    // xx, yy, zz, xy, xz, yz
+  const double dt_c = (step - last_control_step_) * update->dt;
+  last_control_step_ = step;
+  if (stress_mode_ && dt_c > 0) {
+    control::StressState state{rate_, time_at_cap_, static_cast<control::Status>(status_)};
+    state = control::update_stress(stress_target_, state, -p[3], dt_c);
+    rate_ = state.rate;
+    time_at_cap_ = state.time_at_cap;
+    status_ = state.status;
+  }
+  if (pressure_mode_) {
+    eps_yy_ = control::pressure_strain_rate(pressure_target_, p[1]);
+    const double dt_next = control_every_ * update->dt;
+    if (control::refuses_strain(pressure_target_, volume_fraction(), eps_yy_, dt_next)) {
+      eps_yy_ = 0.0;
+      if (status_ == control::kRunning) status_ = control::kPhiOutOfBounds;
+    }
+  }
+  start_segment(step, step + control_every_);
+  pressure_compute_->addstep(step + control_every_);
+}
+
+double FixRheoControl::compute_vector(int n)
+{
+  switch (n) {
+    case 0: return rate_;
+    case 1: return eps_yy_;
+    case 2: return volume_fraction();
+    case 3: return status_;
+    case 4: return strain_;
+    default: return 0.0;
+  }
+}
+
+void FixRheoControl::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const double state[kRestartSize] = {kRestartTag, rate_, eps_yy_, strain_, time_at_cap_,
+                                      static_cast<double>(status_)};
+  const int size = kRestartSize * sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(state, sizeof(double), kRestartSize, fp);
+}
+
+// The fix line given after read_restart sets the targets; the state continues. A rate
+// fixed by the line (`rate R`) stays the line's.
+void FixRheoControl::restart(char *buf)
+{
+  double state[kRestartSize];
+  memcpy(state, buf, sizeof(state));
+  if (state[0] != kRestartTag)
+    error->all(FLERR, "Fix rheo/control: the restart file's state is not this fix's");
+  if (stress_mode_) rate_ = state[1];
+  if (pressure_mode_) eps_yy_ = state[2];
+  strain_ = state[3];
+  time_at_cap_ = stress_mode_ ? state[4] : 0.0;
+  status_ = static_cast<int>(state[5]);
+}
