@@ -47,7 +47,9 @@ inline StressState update_stress(const StressTarget& target, StressState state, 
   }
   if (state.status == kRunning) {
     if (state.rate < target.arrest_rate) state.status = kArrested;
-    else if (state.time_at_cap >= kCapTimeConstants * target.time_constant)
+    // (Half an update of slack: a sum of updates dt_c may round below 10 T.)
+    else if (state.time_at_cap > 0 &&
+             state.time_at_cap >= kCapTimeConstants * target.time_constant - 0.5 * dt_c)
       state.status = kUnreachable;
   }
   return state;
