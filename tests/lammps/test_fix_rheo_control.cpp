@@ -1,0 +1,414 @@
+// fix rheo/control inside real LAMMPS instances: at a constant rate it is fix deform xy
+// erate ... remap v; under stress control the rate follows the law from the measured
+// stress; a pressure target moves L_y; restarts continue the controller; soft stops;
+// refusals (run as `rheo-campaign lmp` subprocesses, since any LAMMPS error ends the
+// process).
+#include <gtest/gtest.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "compute.h"
+#include "domain.h"
+#include "fix.h"
+#include "input.h"
+#include "lammps.h"
+#include "lammps/control_law.h"
+#include "lammps/register_styles.h"
+#include "modify.h"
+#include "update.h"
+
+namespace {
+using LAMMPS_NS::LAMMPS;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Lmp {
+  LAMMPS* lmp;
+  Lmp() {
+    const char* args[] = {"test", "-log", "none", "-screen", "none", "-nocite"};
+    lmp = new LAMMPS(6, const_cast<char**>(args), MPI_COMM_WORLD);
+    rheo::register_styles(lmp);
+  }
+  ~Lmp() { delete lmp; }
+  void cmd(const std::string& line) { lmp->input->one(line.c_str()); }
+  void cmds(const std::vector<std::string>& lines) {
+    for (const auto& l : lines) cmd(l);
+  }
+  LAMMPS_NS::Fix* fix(const std::string& id) {
+    return lmp->modify->fix[lmp->modify->find_fix(id)];
+  }
+  LAMMPS_NS::Compute* compute(const std::string& id) {
+    return lmp->modify->compute[lmp->modify->find_compute(id)];
+  }
+};
+
+std::string temp_path(const std::string& name) {
+  return "/tmp/rheo_test_control_" + std::to_string(getpid()) + "_" + name;
+}
+
+// A relaxed bidisperse packing (radii 1.4 and 1, 50 + 50, phi = 0.45) in a box already
+// tilted to xy = 0.457 L_x, so that shearing at 0.5 for 0.2 time units flips the tilt.
+const std::string& packing_file() {
+  static std::string path;
+  if (!path.empty()) return path;
+  path = temp_path("packing.data");
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "boundary p p p",
+          "region reg prism 0 12.03 0 12.03 0 12.03 5.5 0 0 units box", "create_box 2 reg",
+          "create_atoms 1 random 50 123456 NULL", "create_atoms 2 random 50 123457 NULL",
+          "set type 1 diameter 2.8", "set type 2 diameter 2", "set type 1 density 1",
+          "set type 2 density 1", "pair_style granular",
+          "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
+          "timestep 0.001", "fix 1 all nve/sphere", "fix 2 all viscous 1.88496 scale 1 1.4",
+          "run 2000", "write_data " + path});
+  return path;
+}
+
+// The seed's settings and pair lines (templates/in.run), the pair stress compute.
+const std::vector<std::string> kScene = {
+    "pair_style hybrid/overlay granular lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0",
+    "pair_coeff * * granular hooke 10000 0 tangential linear_history 7000 0 0.1",
+    "pair_coeff * * lubricate/bmpoly", "compute str all pressure NULL pair",
+    "thermo_style custom step c_str[2] c_str[4]", "thermo 100", "timestep 0.0001",
+    "fix 1 all nve/sphere"};
+
+void start_scene(Lmp& l) {
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+          "read_data " + packing_file()});
+  l.cmds(kScene);
+}
+
+// Everything a box fix can change: the box, its rates, the atoms' state by id.
+struct State {
+  std::vector<double> box;    // boxlo, boxhi, xy, xz, yz, h_rate, h_ratelo
+  std::map<int, std::array<double, 9>> atoms;    // x, v, omega
+};
+State state_of(LAMMPS* lmp) {
+  State s;
+  auto* d = lmp->domain;
+  for (int k = 0; k < 3; k++) s.box.push_back(d->boxlo[k]);
+  for (int k = 0; k < 3; k++) s.box.push_back(d->boxhi[k]);
+  s.box.insert(s.box.end(), {d->xy, d->xz, d->yz});
+  for (int k = 0; k < 6; k++) s.box.push_back(d->h_rate[k]);
+  for (int k = 0; k < 3; k++) s.box.push_back(d->h_ratelo[k]);
+  auto* a = lmp->atom;
+  for (int i = 0; i < a->nlocal; i++)
+    s.atoms[a->tag[i]] = {a->x[i][0], a->x[i][1], a->x[i][2], a->v[i][0], a->v[i][1],
+                          a->v[i][2], a->omega[i][0], a->omega[i][1], a->omega[i][2]};
+  return s;
+}
+// Largest difference relative to the largest magnitude of its kind (box lengths, rates,
+// positions, velocities, spins).
+double max_relative_difference(const State& a, const State& b) {
+  double m = 0;
+  for (size_t k = 0; k < a.box.size(); k++)
+    m = std::max(m, std::abs(a.box[k] - b.box[k]) / std::max(1.0, std::abs(a.box[k])));
+  for (int group = 0; group < 3; group++) {
+    double scale = 0, diff = 0;
+    for (const auto& [id, v] : a.atoms)
+      for (int k = 3 * group; k < 3 * group + 3; k++) {
+        scale = std::max(scale, std::abs(v[k]));
+        diff = std::max(diff, std::abs(v[k] - b.atoms.at(id)[k]));
+      }
+    m = std::max(m, diff / scale);
+  }
+  return m;
+}
+
+TEST(FixRheoControl, ConstantRateIsFixDeformBitForBit) {
+  // 2000 steps at rate 0.5 from xy = 0.457 L_x: strain 0.1, so the tilt passes 0.5 L_x
+  // and flips (checked). fix rheo/control's box follows fix deform's formula and order
+  // of operations, so the runs are the same bit for bit: box, h_rate, h_ratelo,
+  // positions, velocities, spins compared with ==.
+  State runs[2];
+  double last_xy[2];
+  const std::vector<std::string> fixes = {
+      "fix 2 all deform 1 xy erate 0.5 remap v",
+      "fix 2 all rheo/control every 10 stress_compute str rate 0.5"};
+  for (int k = 0; k < 2; k++) {
+    Lmp l;
+    start_scene(l);
+    l.cmd(fixes[k]);
+    l.cmd("run 2000");
+    runs[k] = state_of(l.lmp);
+    last_xy[k] = l.lmp->domain->xy;
+    ASSERT_EQ(l.lmp->update->ntimestep, 2000);
+  }
+  EXPECT_LT(last_xy[0], 0.0) << "the tilt did not flip";
+  ASSERT_EQ(runs[1].atoms.size(), 100u);
+  EXPECT_EQ(runs[0].box, runs[1].box);
+  EXPECT_EQ(runs[0].atoms, runs[1].atoms) << "largest relative difference "
+                                          << max_relative_difference(runs[0], runs[1]);
+  // h_rate[5] = 0.5 L_y, to the rounding of fix deform's (stop - start) / delt: one
+  // rounding of the tilt (|xy| <= L_x) over delt = 0.2, 1e-15 * 12 / 0.2 < 1e-13.
+  EXPECT_NEAR(runs[1].box[9 + 5], 0.5 * 12.03, 1e-13);
+}
+
+TEST(FixRheoControl, StressControlUpdatesTheRateByTheLaw) {
+  // Runs of 10 steps, each ending on a control step (every 10): the rate after each
+  // equals the law applied to the rate before and the P_xy that the compute measured at
+  // that step, written out here: exp(ln r + clamp((dt_c/T)(1 - sigma/S), -0.05, 0.05)),
+  // with sigma = -P_xy. The same operations in the same order: equal to 1e-15 relative.
+  Lmp l;
+  start_scene(l);
+  const double S = 0.5, T = 0.005, dt_c = 10 * 1e-4;
+  l.cmd("fix 2 all rheo/control every 10 stress_compute str stress 0.5 0.5 0.005 20 1e-4");
+  l.cmd("thermo 10");
+  auto* fix = l.fix("2");
+  auto* str = l.compute("str");
+  double rate = fix->compute_vector(0);
+  double strain = 0;
+  int changed = 0, clamped = 0;
+  for (int k = 0; k < 20; k++) {
+    l.cmd("run 10");
+    const double sigma = -str->vector[3];
+    const double step = std::clamp(dt_c / T * (1 - sigma / S), -0.05, 0.05);
+    const double expected = std::exp(std::log(rate) + step);
+    strain += 10 * 1e-4 * rate;
+    EXPECT_NEAR(fix->compute_vector(0), expected, 1e-15 * expected) << "update " << k;
+    EXPECT_NEAR(fix->compute_vector(4), strain, 1e-12 * strain);
+    // The tilt rate is the rate times L_y, to the rounding of fix deform's (stop -
+    // start) / delt: a rounding of the tilt (|xy| <= L_x = 12) over delt = dt_c,
+    // 2e-16 * 12 / 1e-3 = 2.4e-12.
+    EXPECT_NEAR(l.lmp->domain->h_rate[5], expected * l.lmp->domain->yprd, 2.4e-12);
+    if (fix->compute_vector(0) != rate) changed++;
+    if (std::abs(step) == 0.05) clamped++;
+    rate = fix->compute_vector(0);
+  }
+  EXPECT_EQ(changed, 20);
+  EXPECT_GT(clamped, 0);    // the noisy contact stress hits the clamp at times
+  EXPECT_EQ(fix->compute_vector(3), 0.0);
+}
+
+TEST(FixRheoControl, PressureTargetMovesTheGradientExtent) {
+  // Target far above the packing's P_yy (O(1-10)): the box compresses in y at -Emax,
+  // symmetric about its centre; far below: it dilates at +Emax. phi is the particle
+  // volume over the box volume (1e-14 relative: sums of 100 cubes).
+  for (const double target : {1e3, 1e-3}) {
+    Lmp l;
+    start_scene(l);
+    const double ylo = l.lmp->domain->boxlo[1], yhi = l.lmp->domain->boxhi[1];
+    l.cmd("fix 2 all rheo/control every 10 stress_compute str rate 0.5 pressure " +
+          std::to_string(target) + " 0.01 0.5 0.7");
+    l.cmd("run 200");
+    auto* d = l.lmp->domain;
+    auto* fix = l.fix("2");
+    const double eps = fix->compute_vector(1);
+    if (target > 1) {
+      EXPECT_EQ(eps, -0.5);
+      EXPECT_LT(d->yprd, yhi - ylo);
+      EXPECT_LT(d->h_rate[1], 0.0);
+    } else {
+      EXPECT_EQ(eps, 0.5);
+      EXPECT_GT(d->yprd, yhi - ylo);
+      EXPECT_GT(d->h_rate[1], 0.0);
+    }
+    // L_y = L_y0 exp(eps t) after the first update (step 10) at the clamp: 1e-12.
+    EXPECT_NEAR(d->yprd, (yhi - ylo) * std::exp(eps * 190 * 1e-4), 1e-12 * d->yprd);
+    EXPECT_NEAR(0.5 * (d->boxlo[1] + d->boxhi[1]), 0.5 * (ylo + yhi), 1e-12);
+    EXPECT_DOUBLE_EQ(d->h_rate[1], eps * d->yprd);
+    EXPECT_EQ(d->h_ratelo[1], -0.5 * d->h_rate[1]);
+    EXPECT_NEAR(d->h_rate[5], 0.5 * d->yprd, 1e-12);
+    double volume = 0;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      volume += 4.0 / 3.0 * kPi * std::pow(l.lmp->atom->radius[i], 3);
+    const double phi = volume / (d->xprd * d->yprd * d->zprd);
+    EXPECT_NEAR(fix->compute_vector(2), phi, 1e-14 * phi);
+    EXPECT_EQ(fix->compute_vector(3), 0.0);
+  }
+}
+
+// Stress control with a pressure target, for the restart test: T large enough that the
+// laws are mostly off their clamps (sigma_xy ~ 1-2, P_yy ~ 3-7 here), so the state
+// carries the stress history.
+const std::string kControlledFix =
+    "fix 2 all rheo/control every 10 stress_compute str stress 1.5 0.5 0.05 20 1e-4 "
+    "pressure 5 1 0.5 0.7";
+
+// Restarted atoms come in another order than the ones sorted at step 0 and their lists
+// are built at once: no sorting and lists rebuilt every step give both runs the same
+// order of summation.
+const std::vector<std::string> kSameArithmetic = {"atom_modify sort 0 0",
+                                                  "neigh_modify every 1 delay 0 check no"};
+
+TEST(FixRheoControl, RestartContinuesTheController) {
+  // A: 500 steps, then 500 more in the same instance. B: 500 steps, write_restart, a new
+  // instance reads it, the same fix line, 500 steps. The split is on a control step,
+  // where both start a new box segment. (A is split too: LAMMPS's setup at a run's start
+  // changes the trajectory at round-off, which 500 steps of this packing amplify to
+  // 1e-6 relative, with fix deform as well; the restart is to be tested, not that.)
+  // Rate, strain rate, strain, box and atoms equal to 1e-10 relative: round-off grown
+  // over 500 steps (2e-13 measured); a lost rate, strain rate or contact history
+  // changes them at O(1).
+  State a, b;
+  std::array<double, 5> out_a, out_b;
+  {
+    Lmp l;
+    start_scene(l);
+    l.cmds(kSameArithmetic);
+    l.cmds({kControlledFix, "run 500", "run 500"});
+    a = state_of(l.lmp);
+    for (int k = 0; k < 5; k++) out_a[k] = l.fix("2")->compute_vector(k);
+  }
+  const std::string restart = temp_path("control.restart");
+  {
+    Lmp l;
+    start_scene(l);
+    l.cmds(kSameArithmetic);
+    l.cmds({kControlledFix, "run 500"});
+    ASSERT_LE(std::abs(l.lmp->domain->xy / l.lmp->domain->xprd), 0.5);
+    l.cmd("write_restart " + restart);
+  }
+  {
+    Lmp l;
+    l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+            "read_restart " + restart});
+    l.cmds(kScene);
+    l.cmds(kSameArithmetic);
+    l.cmds({kControlledFix, "run 500"});
+    b = state_of(l.lmp);
+    for (int k = 0; k < 5; k++) out_b[k] = l.fix("2")->compute_vector(k);
+  }
+  std::remove(restart.c_str());
+  EXPECT_GT(out_a[4], 0.0);
+  EXPECT_NE(out_a[1], 0.0);
+  for (int k = 0; k < 5; k++)
+    EXPECT_NEAR(out_b[k], out_a[k], 1e-10 * std::max(1.0, std::abs(out_a[k])))
+        << "f_2[" << k + 1 << "]";
+  EXPECT_LT(max_relative_difference(a, b), 1e-10);
+}
+
+TEST(FixRheoControl, UnreachableStressEndsTheRunWithStatus2) {
+  // Target 1e4, far above the stress at the cap Rmax = 1: the rate climbs 5 % per update
+  // from 0.5 to 1 (14 updates), then sits there 10 T = 0.01 (10 updates): the run ends
+  // softly at step 230 of 2000 with status 2. A further run does nothing (LAMMPS's run
+  // returns at once once the timer has timed out, as after fix halt).
+  Lmp l;
+  start_scene(l);
+  l.cmds({"fix 2 all rheo/control every 10 stress_compute str stress 1e4 0.5 0.001 1 1e-3",
+          "run 2000"});
+  auto* fix = l.fix("2");
+  EXPECT_EQ(fix->compute_vector(3), 2.0);
+  EXPECT_EQ(fix->compute_vector(0), 1.0);
+  EXPECT_EQ(l.lmp->update->ntimestep, 230);
+  const auto stopped = l.lmp->update->ntimestep;
+  l.cmd("run 100");
+  EXPECT_EQ(l.lmp->update->ntimestep, stopped);
+}
+
+TEST(FixRheoControl, StressBelowTheStressAtRarrestEndsArrested) {
+  // Lubrication alone (no contacts, whose residual stress changes sign in this unjammed
+  // packing): sigma_xy = eta eta_r rate > 0, so a target of 1e-6 lies below the stress at
+  // any rate above Rarrest (eta_r > 1). The rate falls 5 % per update from 0.01 to below
+  // 0.005 (14 updates): status 1 at step 140.
+  Lmp l;
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+          "read_data " + packing_file(), "velocity all set 0 0 0",
+          "pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0", "pair_coeff * *",
+          "compute str all pressure NULL pair", "timestep 0.0001", "fix 1 all nve/sphere"});
+  l.cmds({"fix 2 all rheo/control every 10 stress_compute str stress 1e-6 0.01 0.001 1 0.005",
+          "run 2000"});
+  auto* fix = l.fix("2");
+  EXPECT_EQ(fix->compute_vector(3), 1.0);
+  EXPECT_LT(fix->compute_vector(0), 0.005);
+  EXPECT_EQ(l.lmp->update->ntimestep, 140);
+}
+
+// ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
+
+std::string binary() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string self(buf, n > 0 ? n : 0);
+  return self.substr(0, self.rfind('/')) + "/rheo-campaign";
+}
+
+// Runs `rheo-campaign lmp` on the input; returns the exit status, output in *text.
+int run_lmp(const std::string& input, std::string* text) {
+  const std::string in = temp_path("refusal.in");
+  std::ofstream(in) << input;
+  const std::string command = binary() + " lmp -in " + in + " -log none -nocite 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  char buf[512];
+  text->clear();
+  while (fgets(buf, sizeof(buf), pipe)) *text += buf;
+  const int status = pclose(pipe);
+  std::remove(in.c_str());
+  return status;
+}
+
+std::string scene(const std::string& region, const std::string& fix_args) {
+  return "atom_style sphere\ncomm_modify vel yes\nboundary p p p\n" + region +
+         "\ncreate_box 1 reg\ncreate_atoms 1 single 5 5 5\nset type 1 diameter 2\n"
+         "pair_style lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0\npair_coeff * *\n"
+         "compute str all pressure NULL pair\nfix 1 all nve/sphere\n"
+         "fix 2 all rheo/control every 10 stress_compute str " + fix_args + "\nrun 20\n";
+}
+const std::string kPrism = "region reg prism 0 10 0 10 0 10 0 0 0 units box";
+
+TEST(FixRheoControlRefusals, BinaryRunsTheScene) {
+  std::string out;
+  EXPECT_EQ(run_lmp(scene(kPrism, "stress 1 0.1 0.01 1 1e-3 pressure 1 0.01 0.1 0.6"), &out), 0)
+      << out;
+}
+
+TEST(FixRheoControlRefusals, BadArgumentsAreRefusedByName) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"rate 0", "rate R must be positive, got '0'"},
+      {"rate -1", "rate R must be positive, got '-1'"},
+      {"rate", "rate expects R"},
+      {"stress 0 0.1 0.01 1 1e-3", "stress S must be positive, got '0'"},
+      {"stress 1 0.1 -0.01 1 1e-3", "stress T must be positive, got '-0.01'"},
+      {"stress 1 0.1 0.01 1", "stress expects S R0 T Rmax Rarrest"},
+      {"stress 1 0.1 0.01 x 1e-3", "stress Rmax must be a number, got 'x'"},
+      {"rate 1 stress 1 0.1 0.01 1 1e-3", "rate and stress given twice or both"},
+      {"pressure 1 0.01 0.1 0.6", "one of rate or stress is required"},
+      {"rate 1 pressure 0 0.01 0.1 0.6", "pressure P must be positive, got '0'"},
+      {"rate 1 pressure 1 0.01 0.1", "pressure expects P T Emax phi_max"},
+      {"rate 1 pressure 1 0.01 0.1 1.2", "pressure phi_max must lie in (0.05, 1)"},
+      {"rate 1 shear 2", "unknown keyword 'shear'"},
+  };
+  for (const auto& [args, message] : cases) {
+    std::string out;
+    EXPECT_NE(run_lmp(scene(kPrism, args), &out), 0) << args;
+    EXPECT_NE(out.find("ERROR: Illegal fix rheo/control command: " + message), std::string::npos)
+        << args << "\n" << out;
+  }
+}
+
+TEST(FixRheoControlRefusals, OrthogonalBoxIsRefused) {
+  std::string out;
+  EXPECT_NE(run_lmp(scene("region reg block 0 10 0 10 0 10 units box", "rate 1"), &out), 0);
+  EXPECT_NE(out.find("ERROR: Illegal fix rheo/control command: requires a triclinic box"),
+            std::string::npos) << out;
+}
+
+TEST(FixRheoControlRefusals, FixDeformAlongsideIsRefused) {
+  std::string out;
+  const std::string input = scene(kPrism, "rate 1");
+  const std::string with_deform =
+      input.substr(0, input.find("run 20")) + "fix 3 all deform 1 xz erate 0.1 remap v\nrun 20\n";
+  EXPECT_NE(run_lmp(with_deform, &out), 0);
+  EXPECT_NE(out.find("ERROR: Fix rheo/control cannot be used with fix deform"),
+            std::string::npos) << out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int result = RUN_ALL_TESTS();
+  std::remove(temp_path("packing.data").c_str());
+  MPI_Finalize();
+  return result;
+}
