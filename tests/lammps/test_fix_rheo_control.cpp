@@ -227,12 +227,13 @@ TEST(FixRheoControl, PressureTargetMovesTheGradientExtent) {
   }
 }
 
-// Stress control with a pressure target, for the restart test: T large enough that the
-// laws are mostly off their clamps (sigma_xy ~ 1-2, P_yy ~ 3-7 here), so the state
-// carries the stress history.
+// Stress control with a pressure target, for the restart test: time constants that keep
+// the laws mostly off their clamps (sigma_xy ~ 1-2, P_yy ~ 3-7 here), so the state
+// carries the stress history. The pressure's T = 50 keeps K dt_c / T ~ 0.1 with this
+// packing's stiffness K = -d ln P_yy / d ln L_y ~ 5e3 (T = 1 oscillates at the clamps).
 const std::string kControlledFix =
     "fix 2 all rheo/control every 10 stress_compute str stress 1.5 0.5 0.05 20 1e-4 "
-    "pressure 5 1 0.5 0.7";
+    "pressure 5 50 0.5 0.7";
 
 // Restarted atoms come in another order than the ones sorted at step 0 and their lists
 // are built at once: no sorting and lists rebuilt every step give both runs the same
@@ -247,8 +248,8 @@ TEST(FixRheoControl, RestartContinuesTheController) {
   // changes the trajectory at round-off, which 500 steps of this packing amplify to
   // 1e-6 relative, with fix deform as well; the restart is to be tested, not that.)
   // Rate, strain rate, strain, box and atoms equal to 1e-10 relative: round-off grown
-  // over 500 steps (2e-13 measured); a lost rate, strain rate or contact history
-  // changes them at O(1).
+  // over 500 steps (5e-13 measured); a rate, strain rate or contact history not carried
+  // over would change the trajectory at the size of that state's effect, far above it.
   State a, b;
   std::array<double, 5> out_a, out_b;
   {
@@ -281,6 +282,7 @@ TEST(FixRheoControl, RestartContinuesTheController) {
   std::remove(restart.c_str());
   EXPECT_GT(out_a[4], 0.0);
   EXPECT_NE(out_a[1], 0.0);
+  EXPECT_LT(std::abs(out_a[1]), 0.5);    // off the clamp
   for (int k = 0; k < 5; k++)
     EXPECT_NEAR(out_b[k], out_a[k], 1e-10 * std::max(1.0, std::abs(out_a[k])))
         << "f_2[" << k + 1 << "]";
