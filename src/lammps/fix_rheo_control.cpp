@@ -70,13 +70,15 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   bool rate_given = false;
   for (int iarg = 7; iarg < narg;) {
     if (strcmp(arg[iarg], "rate") == 0) {
-      if (rate_given || stress_mode_) error->all(FLERR, usage + "rate and stress given twice or both");
+      if (rate_given || stress_mode_)
+        error->all(FLERR, usage + "rate and stress given twice or both");
       need(iarg + 1, 1, "rate", "R");
       rate_ = positive(iarg + 1, "rate", "R");
       rate_given = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "stress") == 0) {
-      if (rate_given || stress_mode_) error->all(FLERR, usage + "rate and stress given twice or both");
+      if (rate_given || stress_mode_)
+        error->all(FLERR, usage + "rate and stress given twice or both");
       need(iarg + 1, 5, "stress", "S R0 T Rmax Rarrest");
       stress_target_.stress = positive(iarg + 1, "stress", "S");
       rate_ = positive(iarg + 2, "stress", "R0");
@@ -97,7 +99,8 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
       pressure_target_.max_strain_rate = positive(iarg + 3, "pressure", "Emax");
       pressure_target_.max_phi = positive(iarg + 4, "pressure", "phi_max");
       if (pressure_target_.max_phi >= 1 || pressure_target_.max_phi <= control::kMinVolumeFraction)
-        error->all(FLERR, usage + "pressure phi_max must lie in (0.05, 1), got '{}'", arg[iarg + 4]);
+        error->all(FLERR, usage + "pressure phi_max must lie in (0.05, 1), got '{}'",
+                   arg[iarg + 4]);
       pressure_mode_ = true;
       iarg += 5;
     } else {
@@ -214,8 +217,10 @@ void FixRheoControl::start_segment(bigint step, bigint horizon)
   const double delt = (horizon - step) * update->dt;
   // fix deform: tilt_stop = tilt_start + delt*rate*L_y, h_rate = (stop - start) / delt.
   segment_.tilt_stop = segment_.tilt + delt * rate_ * ly;
-  if (eps_yy_ == 0.0 && delt != 0.0) domain->h_rate[5] = (segment_.tilt_stop - segment_.tilt) / delt;
-  else domain->h_rate[5] = rate_ * ly;
+  if (eps_yy_ == 0.0 && delt != 0.0)
+    domain->h_rate[5] = (segment_.tilt_stop - segment_.tilt) / delt;
+  else
+    domain->h_rate[5] = rate_ * ly;
   domain->h_rate[1] = eps_yy_ * ly;
   domain->h_ratelo[1] = -0.5 * domain->h_rate[1];
 }
