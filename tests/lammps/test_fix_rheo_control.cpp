@@ -325,6 +325,26 @@ TEST(FixRheoControl, StressBelowTheStressAtRarrestEndsArrested) {
   EXPECT_EQ(l.lmp->update->ntimestep, 140);
 }
 
+TEST(FixRheoControl, CompressionPastPhiMaxEndsWithStatus3) {
+  // A pressure target far above P_yy compresses at Emax = 0.5 from phi = 0.4504 towards
+  // phi_max = 0.452: ln(0.452 / 0.4504) / 0.5 = 7e-3 time units, 70 steps. The update
+  // that would pass phi_max within its interval is refused (eps = 0) and ends the run
+  // with status 3, phi still below phi_max.
+  Lmp l;
+  start_scene(l);
+  l.cmds({"fix 2 all rheo/control every 10 stress_compute str rate 0.5 pressure 1e3 0.01 0.5 "
+          "0.452",
+          "run 2000"});
+  auto* fix = l.fix("2");
+  EXPECT_EQ(fix->compute_vector(3), 3.0);
+  EXPECT_EQ(fix->compute_vector(1), 0.0);
+  EXPECT_LE(fix->compute_vector(2), 0.452);
+  EXPECT_GT(fix->compute_vector(2), 0.451);
+  EXPECT_GE(l.lmp->update->ntimestep, 60);
+  EXPECT_LE(l.lmp->update->ntimestep, 80);
+  EXPECT_EQ(l.lmp->domain->h_rate[1], 0.0);
+}
+
 // ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
 
 std::string binary() {
