@@ -71,6 +71,60 @@ void read_doubts(const nlohmann::json& s, SteadyStateEstimate& ss) {
 
 nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
 
+nlohmann::json steady_state_json(const SteadyStateEstimate& ss) {
+  return {{"cut_index", ss.cut_index},
+          {"cut_strain", ss.cut_strain},
+          {"cut_at_limit", ss.cut_at_limit},
+          {"n_retained", ss.n_retained},
+          {"statistical_inefficiency", ss.statistical_inefficiency},
+          {"n_effective", ss.n_effective},
+          {"correlation_strain", ss.correlation_strain},
+          {"trend_slope", ss.trend_slope},
+          {"trend_slope_error", ss.trend_slope_error},
+          {"no_plateau", ss.no_plateau},
+          {"no_plateau_reason", ss.no_plateau_reason},
+          {"error_uncertain", ss.error_uncertain},
+          {"error_uncertain_reason", ss.error_uncertain_reason}};
+}
+
+void read_steady_state(const nlohmann::json& s, SteadyStateEstimate& ss) {
+  ss.cut_index = s.value("cut_index", std::size_t{0});
+  ss.cut_strain = number_or_nan(s, "cut_strain");
+  ss.cut_at_limit = s.value("cut_at_limit", false);
+  ss.n_retained = s.value("n_retained", std::size_t{0});
+  ss.statistical_inefficiency = number_or_nan(s, "statistical_inefficiency");
+  ss.n_effective = number_or_nan(s, "n_effective");
+  ss.correlation_strain = number_or_nan(s, "correlation_strain");
+  ss.trend_slope = number_or_nan(s, "trend_slope");
+  ss.trend_slope_error = number_or_nan(s, "trend_slope_error");
+  read_doubts(s, ss);
+}
+
+// The quantities of analysis_json by key, in the order they are written.
+struct QuantityKey {
+  const char* key;
+  MeanWithError RheologyQuantities::*member;
+};
+constexpr QuantityKey kQuantityKeys[] = {
+    {"eta_r", &RheologyQuantities::eta_r},
+    {"pressure", &RheologyQuantities::pressure},
+    {"eta_n", &RheologyQuantities::eta_n},
+    {"n1", &RheologyQuantities::n1},
+    {"n2", &RheologyQuantities::n2},
+    {"mu_m", &RheologyQuantities::mu_m},
+    {"viscous_number", &RheologyQuantities::viscous_number},
+    {"shear_rate", &RheologyQuantities::shear_rate},
+    {"volume_fraction", &RheologyQuantities::volume_fraction},
+    {"shear_stress", &RheologyQuantities::shear_stress},
+    {"pressure_yy", &RheologyQuantities::pressure_yy},
+    {"mu_yy", &RheologyQuantities::mu_yy},
+    {"viscous_number_yy", &RheologyQuantities::viscous_number_yy},
+};
+
+const char* output_quantity(ControlMode mode) {
+  return mode == ControlMode::stress ? "shear_rate" : "volume_fraction";
+}
+
 }  // namespace
 
 nlohmann::json mean_with_error_json(const MeanWithError& v) {
@@ -80,30 +134,22 @@ nlohmann::json mean_with_error_json(const MeanWithError& v) {
 std::string analysis_record_json(const RunRheology& run,
                                  std::optional<double> mean_overlap_over_a,
                                  std::optional<double> contact_number) {
-  const auto& q = run.quantities;
-  const auto& ss = run.steady_state;
-  nlohmann::json record = {
-      {"eta_r", mean_with_error_json(q.eta_r)},
-      {"pressure", mean_with_error_json(q.pressure)},
-      {"eta_n", mean_with_error_json(q.eta_n)},
-      {"n1", mean_with_error_json(q.n1)},
-      {"n2", mean_with_error_json(q.n2)},
-      {"mu_m", mean_with_error_json(q.mu_m)},
-      {"viscous_number", mean_with_error_json(q.viscous_number)},
-      {"steady_state",
-       {{"cut_index", ss.cut_index},
-        {"cut_strain", ss.cut_strain},
-        {"cut_at_limit", ss.cut_at_limit},
-        {"n_retained", ss.n_retained},
-        {"statistical_inefficiency", ss.statistical_inefficiency},
-        {"n_effective", ss.n_effective},
-        {"correlation_strain", ss.correlation_strain},
-        {"trend_slope", ss.trend_slope},
-        {"trend_slope_error", ss.trend_slope_error},
-        {"no_plateau", ss.no_plateau},
-        {"no_plateau_reason", ss.no_plateau_reason},
-        {"error_uncertain", ss.error_uncertain},
-        {"error_uncertain_reason", ss.error_uncertain_reason}}}};
+  nlohmann::json record = nlohmann::json::object();
+  for (const QuantityKey& k : kQuantityKeys)
+    record[k.key] = mean_with_error_json(run.quantities.*(k.member));
+  record["steady_state"] = steady_state_json(run.steady_state);
+  const RunControl& control = run.control;
+  record["control"] = {{"mode", to_string(control.mode)},
+                       {"shear_rate", finite_or_null(control.shear_rate)},
+                       {"target", finite_or_null(control.target)},
+                       {"volume_fraction", finite_or_null(control.volume_fraction)}};
+  if (control.mode != ControlMode::rate) {
+    nlohmann::json out = steady_state_json(run.output_steady_state);
+    out["quantity"] = output_quantity(control.mode);
+    out["mean"] = finite_or_null(run.output_steady_state.mean);
+    out["std_error"] = finite_or_null(run.output_steady_state.std_error);
+    record["output_steady_state"] = out;
+  }
   auto optional_json = [](const std::optional<double>& v) {
     return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
@@ -119,30 +165,27 @@ RunRheology run_rheology_from_json(std::string_view analysis_json, double shear_
   run.shear_rate = shear_rate;
   run.eta_f = eta_f;
   auto& q = run.quantities;
-  q.eta_r = value(record, "eta_r");
-  q.pressure = value(record, "pressure");
-  q.eta_n = value(record, "eta_n");
-  q.n1 = value(record, "n1");
-  q.n2 = value(record, "n2");
-  q.mu_m = value(record, "mu_m");
-  q.viscous_number = value(record, "viscous_number");
+  for (const QuantityKey& k : kQuantityKeys) q.*(k.member) = value(record, k.key);
 
   auto& ss = run.steady_state;
   ss.mean = q.eta_r.mean;
   ss.std_error = q.eta_r.std_error;
   const auto it = record.find("steady_state");
-  if (it != record.end() && it->is_object()) {
-    const nlohmann::json& s = *it;
-    ss.cut_index = s.value("cut_index", std::size_t{0});
-    ss.cut_strain = number_or_nan(s, "cut_strain");
-    ss.cut_at_limit = s.value("cut_at_limit", false);
-    ss.n_retained = s.value("n_retained", std::size_t{0});
-    ss.statistical_inefficiency = number_or_nan(s, "statistical_inefficiency");
-    ss.n_effective = number_or_nan(s, "n_effective");
-    ss.correlation_strain = number_or_nan(s, "correlation_strain");
-    ss.trend_slope = number_or_nan(s, "trend_slope");
-    ss.trend_slope_error = number_or_nan(s, "trend_slope_error");
-    read_doubts(s, ss);
+  if (it != record.end() && it->is_object()) read_steady_state(*it, ss);
+
+  run.control.shear_rate = shear_rate;
+  const auto c = record.find("control");
+  if (c != record.end() && c->is_object()) {
+    run.control.mode =
+        parse_control_mode(c->value("mode", std::string("rate"))).value_or(ControlMode::rate);
+    run.control.target = number_or_nan(*c, "target");
+    run.control.volume_fraction = number_or_nan(*c, "volume_fraction");
+  }
+  const auto o = record.find("output_steady_state");
+  if (o != record.end() && o->is_object()) {
+    read_steady_state(*o, run.output_steady_state);
+    run.output_steady_state.mean = number_or_nan(*o, "mean");
+    run.output_steady_state.std_error = number_or_nan(*o, "std_error");
   }
   return run;
 }

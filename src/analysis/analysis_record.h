@@ -1,8 +1,10 @@
 #pragma once
 // analysis_json, the per-run analysis a done run stores (docs/store.md), encoded and
 // decoded in this one place: the quantities (eta_r, pressure, eta_n, n1, n2, mu_m,
-// viscous_number, each {mean, std_error}), the steady-state summary and the contact
-// statistics.
+// viscous_number, shear_rate, volume_fraction, shear_stress, pressure_yy, mu_yy,
+// viscous_number_yy, each {mean, std_error}), the steady-state summary, the control
+// ({mode, shear_rate, target, volume_fraction}), the controlled output's steady state
+// (output_steady_state, stress and pressure modes only) and the contact statistics.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,8 +26,10 @@ std::string analysis_record_json(const RunRheology& run,
                                  std::optional<double> mean_overlap_over_a,
                                  std::optional<double> contact_number);
 
-// The quantities (eta_r, pressure, eta_n, n1, n2, mu_m, viscous_number, each {mean,
-// std_error}; null or missing = NaN) and the steady-state summary of an analysis_json.
+// The quantities (each {mean, std_error}; null or missing = NaN, so a record from before
+// the controlled quantities reads them as NaN), the steady-state summary, the control (a
+// missing "control" = rate mode; control.shear_rate = shear_rate) and, when stored, the
+// output's steady state of an analysis_json.
 // The steady state's mean and std_error are eta_r's. A steady state stored before
 // error_uncertain existed (no "error_uncertain" key) had every doubt under no_plateau: its
 // reasons are sorted into the two kinds again (is_error_uncertainty_reason), so an old

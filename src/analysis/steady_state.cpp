@@ -66,6 +66,51 @@ void flag_error(SteadyStateEstimate& e, const std::string& reason) {
   append(e.error_uncertain_reason, reason);
 }
 
+// Everything estimate_steady_state says about the samples from e.cut_index on (mean, error,
+// correlation, trend and their doubts), appended to the doubts e already carries.
+void fill_after_cut(const std::vector<double>& strain, const std::vector<double>& y,
+                    const SteadyStateOptions& options, SteadyStateEstimate& e) {
+  const std::size_t n = y.size();
+  e.n_retained = n - e.cut_index;
+
+  const double* tail = y.data() + e.cut_index;
+  const AutocorrelatedMean m = autocorrelated_mean(tail, e.n_retained, options.window_factor);
+  e.mean = m.mean;
+  e.std_error = m.std_error;
+  e.naive_std_error = std::sqrt(m.variance / static_cast<double>(e.n_retained));
+  e.statistical_inefficiency = m.statistical_inefficiency;
+  e.n_effective = m.n_effective;
+  if (e.n_retained > 1) {
+    const double spacing = (strain.back() - e.cut_strain) / static_cast<double>(e.n_retained - 1);
+    e.correlation_strain = m.statistical_inefficiency * spacing;
+  }
+
+  const LinearTrend trend =
+      linear_trend(strain.data() + e.cut_index, tail, e.n_retained, options.window_factor);
+  e.trend_slope = trend.slope;
+  e.trend_slope_error = trend.slope_error;
+
+  if (e.n_retained < 3 * std::max<std::size_t>(options.mser_batch, 1)) {
+    flag(e, "too few samples after the cut");
+  }
+  // The error's doubts: the mean of a stationary stretch stays valid, only its error is
+  // a lower bound (the drift test below still catches a mean that is not stationary).
+  if (!m.window_converged) {
+    // No window W <= n/4 reached W >= c tau_int: correlated over the whole record.
+    flag_error(e, kUnresolved);
+  }
+  if (e.n_effective < options.min_independent_samples) {
+    const int minimum = static_cast<int>(options.min_independent_samples);
+    flag_error(e, "fewer than " + std::to_string(minimum) + " independent samples");
+  }
+  const double span = strain.back() - e.cut_strain;
+  const double drift = std::abs(trend.slope) * span;
+  if (std::abs(trend.slope) > options.trend_sigmas * trend.slope_error &&
+      drift > options.trend_relative * std::abs(e.mean)) {
+    flag(e, "significant drift");
+  }
+}
+
 }  // namespace
 
 bool is_error_uncertainty_reason(const std::string& reason) {
@@ -118,44 +163,30 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
   e.cut_index = std::clamp(cut.cut, min_cut, n - 1);
   e.cut_strain = strain[e.cut_index];
   e.cut_at_limit = cut.at_upper_limit || min_cut > max_cut;
-  e.n_retained = n - e.cut_index;
+  fill_after_cut(strain, y, options, e);
+  return e;
+}
 
-  const double* tail = y.data() + e.cut_index;
-  const AutocorrelatedMean m = autocorrelated_mean(tail, e.n_retained, options.window_factor);
-  e.mean = m.mean;
-  e.std_error = m.std_error;
-  e.naive_std_error = std::sqrt(m.variance / static_cast<double>(e.n_retained));
-  e.statistical_inefficiency = m.statistical_inefficiency;
-  e.n_effective = m.n_effective;
-  if (e.n_retained > 1) {
-    const double spacing = (strain.back() - e.cut_strain) / static_cast<double>(e.n_retained - 1);
-    e.correlation_strain = m.statistical_inefficiency * spacing;
+SteadyStateEstimate steady_state_from_cut(const std::vector<double>& strain,
+                                          const std::vector<double>& y, std::size_t cut_index,
+                                          const SteadyStateOptions& options) {
+  if (strain.size() != y.size())
+    throw std::invalid_argument("steady_state_from_cut: strain and y differ in length");
+  SteadyStateEstimate e;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (std::any_of(y.begin(), y.end(), [](double v) { return !std::isfinite(v); })) {
+    e.mean = e.std_error = e.naive_std_error = nan;
+    flag(e, "non-finite values");
+    return e;
   }
-
-  const LinearTrend trend =
-      linear_trend(strain.data() + e.cut_index, tail, e.n_retained, options.window_factor);
-  e.trend_slope = trend.slope;
-  e.trend_slope_error = trend.slope_error;
-
-  if (e.n_retained < 3 * std::max<std::size_t>(options.mser_batch, 1)) {
-    flag(e, "too few samples after the cut");
+  if (cut_index >= y.size()) {
+    e.mean = e.std_error = e.naive_std_error = nan;
+    flag(e, y.empty() ? "empty series" : "no sample after the cut");
+    return e;
   }
-  // The error's doubts: the mean of a stationary stretch stays valid, only its error is
-  // a lower bound (the drift test below still catches a mean that is not stationary).
-  if (!m.window_converged) {
-    // No window W <= n/4 reached W >= c tau_int: correlated over the whole record.
-    flag_error(e, kUnresolved);
-  }
-  if (e.n_effective < options.min_independent_samples) {
-    const int minimum = static_cast<int>(options.min_independent_samples);
-    flag_error(e, "fewer than " + std::to_string(minimum) + " independent samples");
-  }
-  const double span = strain.back() - e.cut_strain;
-  const double drift = std::abs(trend.slope) * span;
-  if (std::abs(trend.slope) > options.trend_sigmas * trend.slope_error &&
-      drift > options.trend_relative * std::abs(e.mean)) {
-    flag(e, "significant drift");
-  }
+  e.cut_index = cut_index;
+  e.cut_strain = strain[cut_index];
+  fill_after_cut(strain, y, options, e);
   return e;
 }
 

@@ -53,6 +53,14 @@ SteadyStateEstimate estimate_steady_state(const std::vector<double>& strain,
                                           const std::vector<double>& y,
                                           const SteadyStateOptions& options = {});
 
+// The statistics estimate_steady_state gives after its cut (mean, error, correlation,
+// trend, the doubts they raise), for a cut chosen elsewhere: the later of two series' cuts
+// in a controlled run (rheology_quantities.h). cut_at_limit and "shorter than the minimum
+// transient" belong to the choice of the cut and are the caller's.
+SteadyStateEstimate steady_state_from_cut(const std::vector<double>& strain,
+                                          const std::vector<double>& y, std::size_t cut_index,
+                                          const SteadyStateOptions& options = {});
+
 // First sample index with strain >= min_strain (strain.size() when none).
 std::size_t first_index_at_strain(const std::vector<double>& strain, double min_strain);
 

@@ -23,4 +23,10 @@ struct StressSeries {
   std::vector<StressSample> samples;
 };
 
+// The shear strain of a sample: the strain fix rheo/control accumulated when the run has it
+// (the rate varies under stress control), else shear_rate x time (a constant imposed rate).
+inline double sample_strain(const StressSample& sample, double shear_rate) {
+  return std::isfinite(sample.strain) ? sample.strain : shear_rate * sample.time;
+}
+
 }  // namespace rheo

@@ -22,10 +22,7 @@ double uncertain_error_factor(std::size_t n_retained, double n_effective) {
 
 RheologyQuantities with_errors_scaled(const RheologyQuantities& quantities, double factor) {
   RheologyQuantities q = quantities;
-  for (auto m : {&RheologyQuantities::eta_r, &RheologyQuantities::pressure,
-                 &RheologyQuantities::eta_n, &RheologyQuantities::n1, &RheologyQuantities::n2,
-                 &RheologyQuantities::mu_m, &RheologyQuantities::viscous_number})
-    (q.*m).std_error *= factor;
+  for (auto m : kRheologyQuantityMembers) (q.*m).std_error *= factor;
   return q;
 }
 
