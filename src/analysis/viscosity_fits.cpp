@@ -381,13 +381,15 @@ std::string to_string(FitModel model) {
     case FitModel::kFreeExponent: return "free";
     case FitModel::kBoyerVolumeFraction: return "boyer-phi";
     case FitModel::kBoyerFriction: return "boyer-mu";
+    case FitModel::kBoyerPhiOfJ: return "boyer-phi-of-J";
   }
   return "unknown";
 }
 
 std::optional<FitModel> parse_fit_model(std::string_view name) {
   for (FitModel m : {FitModel::kMaronPierce, FitModel::kFreeExponent,
-                     FitModel::kBoyerVolumeFraction, FitModel::kBoyerFriction})
+                     FitModel::kBoyerVolumeFraction, FitModel::kBoyerFriction,
+                     FitModel::kBoyerPhiOfJ})
     if (to_string(m) == name) return m;
   return std::nullopt;
 }
@@ -433,6 +435,33 @@ BoyerFit fit_boyer(const FitData& phi_j, const FitData& j_mu) {
   return b;
 }
 
+FitResult fit_boyer_phi_of_j(const FitData& d) {
+  const std::vector<std::string> names = {"phi_m"};
+  const Selection sel = select_points(d, /*positive_y=*/true);  // J > 0 and phi > 0
+  if (sel.used.empty())
+    return failed(FitModel::kBoyerPhiOfJ, names, sel, "too few usable points for the fit");
+  LeastSquaresProblem prob = problem_for(d, sel.used);
+  double num = 0, den = 0;  // phi_m is linear: its weighted least-squares value
+  for (std::size_t i = 0; i < prob.x.size(); ++i) {
+    const double f = boyer_volume_fraction(prob.x[i], 1.0);
+    const double w = 1.0 / (prob.sigma[i] * prob.sigma[i]);
+    num += w * f * prob.y[i];
+    den += w * f * f;
+  }
+  prob.parameters.push_back({"phi_m", num / den, Bound::kPositive, 0});
+  prob.model = [](double j, const std::vector<double>& t) {
+    return boyer_volume_fraction(j, t[0]);
+  };
+  return assemble(FitModel::kBoyerPhiOfJ, prob, solve_least_squares(prob), sel);
+}
+
+BoyerFit fit_boyer_imposed_pressure(const FitData& j_phi, const FitData& j_mu) {
+  BoyerFit b;
+  b.volume_fraction = fit_boyer_phi_of_j(j_phi);
+  b.friction = fit_friction(j_mu, b.volume_fraction);
+  return b;
+}
+
 double evaluate_fit(const FitResult& f, double x) {
   if (!f.converged) return kNaN;
   const auto& v = f.values;
@@ -441,6 +470,7 @@ double evaluate_fit(const FitResult& f, double x) {
     case FitModel::kFreeExponent: return maron_pierce(x, v[0], v[1], v[2]);
     case FitModel::kBoyerVolumeFraction: return boyer_viscous_number(x, v[0]);
     case FitModel::kBoyerFriction: return boyer_friction(x, v[0], v[1], v[2], v[3]);
+    case FitModel::kBoyerPhiOfJ: return boyer_volume_fraction(x, v[0]);
   }
   return kNaN;
 }

@@ -16,9 +16,11 @@ enum class FitModel {
   kBoyerVolumeFraction,  // J = (phi_m/phi - 1)^2, i.e. phi = phi_m / (1 + sqrt J)   phi_m
   kBoyerFriction,        // mu = mu1 + (mu2 - mu1)/(1 + J0/J) + J + 2.5 phi_m sqrt J
                          //   params mu1, mu2, J0; phi_m fixed from kBoyerVolumeFraction
+                         //   (or kBoyerPhiOfJ)
+  kBoyerPhiOfJ,          // phi = phi_m / (1 + sqrt J), J imposed (pressure control)  phi_m
 };
 
-// Stable names: "maron-pierce", "free", "boyer-phi", "boyer-mu".
+// Stable names: "maron-pierce", "free", "boyer-phi", "boyer-mu", "boyer-phi-of-J".
 std::string to_string(FitModel model);
 std::optional<FitModel> parse_fit_model(std::string_view name);
 
@@ -67,11 +69,21 @@ struct BoyerFit {
   FitResult volume_fraction;  // kBoyerVolumeFraction, on (phi, J)
   FitResult friction;         // kBoyerFriction, on (J, mu_m)
 };
+// Under imposed pressure (docs/analysis.md, "Controlled runs"): J is the control variable,
+// phi the measured one, so phi(J) = phi_m / (1 + sqrt J) is fitted as it stands, x = J,
+// y = phi, sigma = SE(phi). phi_m enters linearly: the weighted linear solution starts the
+// minimiser, which then gives the covariance like every other fit.
+FitResult fit_boyer_phi_of_j(const FitData& j_phi);
+// fit_boyer_phi_of_j on (J, phi), then the friction law on (J, mu) with its phi_m fixed
+// and propagated as in fit_boyer. BoyerFit::volume_fraction is the kBoyerPhiOfJ fit.
+BoyerFit fit_boyer_imposed_pressure(const FitData& j_phi, const FitData& j_mu);
+
 // phi_m from (phi, J) first, then mu1, mu2, J0 from (J, mu_m) with phi_m fixed; the error of
 // phi_m is propagated into the friction parameters by refitting at phi_m +- sigma.
 BoyerFit fit_boyer(const FitData& phi_j, const FitData& j_mu);
 
-// The fitted curve y(x) in the FitData convention of its model (NaN if not converged).
+// The fitted curve y(x) in the FitData convention of its model (NaN if not converged):
+// phi(J) for kBoyerPhiOfJ.
 double evaluate_fit(const FitResult& fit, double x);
 
 double maron_pierce(double phi, double a, double phi_j, double beta = 2.0);
