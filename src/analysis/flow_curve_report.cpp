@@ -8,6 +8,7 @@
 
 #include "analysis/analysis_record.h"
 #include "analysis/quality_flags.h"
+#include "analysis/stiffness_numbers.h"
 #include "analysis/value_format.h"
 
 namespace rheo::analysis {
@@ -22,6 +23,7 @@ std::string model_formula(FitModel model) {
     case FitModel::kBoyerVolumeFraction: return "phi = phi_m / (1 + J^1/2)";
     case FitModel::kBoyerFriction:
       return "mu_m = mu1 + (mu2 - mu1)/(1 + J0/J) + J + (5/2) phi_m J^1/2";
+    case FitModel::kBoyerPhiOfJ: return "phi = phi_m / (1 + J^1/2), J imposed";
   }
   return "";
 }
@@ -56,7 +58,48 @@ std::string aligned(const std::vector<std::vector<std::string>>& table,
   return out;
 }
 
+std::string replicas_text(const FlowCurvePoint& p) {
+  return p.left_out.empty() ? std::to_string(p.row.n_replicas)
+                            : fmt::format("{} of {}", p.row.n_replicas, p.point_hashes.size());
+}
+
+std::string pressure_rows_table(const std::vector<FlowCurvePoint>& points) {
+  std::vector<std::vector<std::string>> table = {
+      {"J", "phi", "mu_yy", "J_yy", "eta_r", "P_yy", "replicas", "flags", "point"}};
+  for (const auto& p : points) {
+    const auto& q = p.row.quantities;
+    const std::string flags = to_string(p.row.flags);
+    table.push_back({fmt::format("{:.4g}", p.row.target), with_error(q.volume_fraction),
+                     with_error(q.mu_yy), with_error(q.viscous_number_yy), with_error(q.eta_r),
+                     with_error(q.pressure_yy), replicas_text(p), flags.empty() ? "-" : flags,
+                     p.row.point});
+  }
+  return aligned(table, {false, false, false, false, false, false, false, true, true});
+}
+
+std::string stress_rows_table(const std::vector<FlowCurvePoint>& points) {
+  std::vector<std::vector<std::string>> table = {{"phi", "Sk_sigma", "Sk_sigma_meas", "Sk_meas",
+                                                  "sigma_xy", "gdot", "eta_r", "mu_yy", "P_yy",
+                                                  "replicas", "flags", "point"}};
+  for (const auto& p : points) {
+    const auto& q = p.row.quantities;
+    const std::string flags = to_string(p.row.flags);
+    table.push_back({fmt::format("{:.4g}", p.row.phi), fmt::format("{:.4g}", p.row.target),
+                     with_error(measured_stress_stiffness_number(p.row)),
+                     with_error(measured_stiffness_number(p.row)), with_error(q.shear_stress),
+                     with_error(q.shear_rate), with_error(q.eta_r), with_error(q.mu_yy),
+                     with_error(q.pressure_yy), replicas_text(p), flags.empty() ? "-" : flags,
+                     p.row.point});
+  }
+  return aligned(table, {false, false, false, false, false, false, false, false, false, false,
+                         true, true});
+}
+
 std::string rows_table(const std::vector<FlowCurvePoint>& points) {
+  if (!points.empty() && points.front().row.control == ControlMode::pressure)
+    return pressure_rows_table(points);
+  if (!points.empty() && points.front().row.control == ControlMode::stress)
+    return stress_rows_table(points);
   std::vector<std::vector<std::string>> table = {
       {"phi", "eta_r", "mu_m", "J", "N1", "N2", "P", "replicas", "flags", "point"}};
   for (const auto& p : points) {
@@ -101,6 +144,11 @@ std::string rows_notes(const std::vector<FlowCurvePoint>& points) {
 }
 
 std::string point_label(const FlowCurvePoint& p) {
+  if (p.row.control == ControlMode::pressure)
+    return fmt::format("J = {:.4g} ({})", p.row.target, p.row.point);
+  if (p.row.control == ControlMode::stress)
+    return fmt::format("phi = {:.4g}, Sk_sigma = {:.4g} ({})", p.row.phi, p.row.target,
+                       p.row.point);
   return fmt::format("phi = {:.4g} ({})", p.row.phi, p.row.point);
 }
 
@@ -163,9 +211,17 @@ std::string flow_curve_text(const FlowCurveReport& report) {
   if (points.empty()) {
     out += fmt::format("no done points ({}): no table, no fit\n", scope);
   } else {
-    out += fmt::format("flow curve of {}: {} point(s), {} run(s); eta_r, N1, N2 scaled by eta_f "
-                       "gdot, P in LAMMPS units, errors are 1 standard error\n\n{}",
-                       scope, points.size(), report.n_runs, rows_table(points));
+    std::string units = "eta_r, N1, N2 scaled by eta_f gdot, P in LAMMPS units";
+    if (report.control == ControlMode::pressure) {
+      units = "imposed pressure P_yy: J = eta_f gdot / P_yy imposed, phi measured, P_yy in "
+              "LAMMPS units";
+    } else if (report.control == ControlMode::stress) {
+      units = "imposed shear stress: Sk_sigma = sigma_xy/(eta_f 100), Sk = gdot/100 "
+              "(stiffness numbers), sigma_xy, gdot, P_yy in LAMMPS units";
+    }
+    out += fmt::format("flow curve of {}: {} point(s), {} run(s); {}, errors are 1 standard "
+                       "error\n\n{}",
+                       scope, points.size(), report.n_runs, units, rows_table(points));
     out += rows_notes(points);
   }
   for (const auto& w : report.warnings) out += fmt::format("warning: {}\n", w);
@@ -173,7 +229,9 @@ std::string flow_curve_text(const FlowCurveReport& report) {
     out += "\n" + fit_report(fit, points, report.db_path, report.include_flagged);
   if (!report.fits.empty()) {
     const FitResult& first = report.fits.front().result;
-    const char* name = first.model == FitModel::kBoyerVolumeFraction ? "phi_m" : "phi_J";
+    const bool boyer =
+        first.model == FitModel::kBoyerVolumeFraction || first.model == FitModel::kBoyerPhiOfJ;
+    const char* name = boyer ? "phi_m" : "phi_J";
     out += "\n";
     if (first.converged) {
       out += fmt::format("fitted {} = {}\n", name,
@@ -236,6 +294,23 @@ nlohmann::json flow_curve_json(const FlowCurveReport& report) {
                     {"flags", flags},
                     {"left_out", left_out},
                     {"inflated", inflated}});
+    if (p.row.control != ControlMode::rate) {
+      nlohmann::json& row = rows.back();
+      row["control"] = to_string(p.row.control);
+      row["target"] = number_json(p.row.target);
+      row["eta_f"] = number_json(p.row.eta_f);
+      row["shear_rate_measured"] = mean_with_error_json(q.shear_rate);
+      row["volume_fraction"] = mean_with_error_json(q.volume_fraction);
+      row["shear_stress"] = mean_with_error_json(q.shear_stress);
+      row["P_yy"] = mean_with_error_json(q.pressure_yy);
+      row["mu_yy"] = mean_with_error_json(q.mu_yy);
+      row["J_yy"] = mean_with_error_json(q.viscous_number_yy);
+      if (p.row.control == ControlMode::stress) {
+        row["stress_stiffness_number_measured"] =
+            mean_with_error_json(measured_stress_stiffness_number(p.row));
+        row["stiffness_number_measured"] = mean_with_error_json(measured_stiffness_number(p.row));
+      }
+    }
   }
   nlohmann::json fit_list = nlohmann::json::array();
   for (const FlowCurveFit& fit : report.fits) {
@@ -261,6 +336,8 @@ nlohmann::json flow_curve_json(const FlowCurveReport& report) {
            report.campaign.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.campaign)},
           {"where", report.where},
           {"include_flagged", report.include_flagged},
+          {"control", to_string(report.control)},
+          {"normal_stress", report.normal_stress},
           {"rows", rows},
           {"fits", fit_list},
           {"files", report.files},

@@ -73,11 +73,14 @@ std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs) {
     p.row.shear_rate = first.shear_rate;
     p.row.n_replicas = ensemble.n_replicas;
     p.row.quantities = ensemble.quantities;
+    p.row.control = first.control;
+    p.row.target = first.target;
+    p.row.eta_f = first.eta_f;
     keyed.emplace_back(key, std::move(p));
   }
   std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-    return std::tie(a.second.row.phi, a.second.row.shear_rate, a.first) <
-           std::tie(b.second.row.phi, b.second.row.shear_rate, b.first);
+    return std::tie(a.second.row.phi, a.second.row.shear_rate, a.second.row.target, a.first) <
+           std::tie(b.second.row.phi, b.second.row.shear_rate, b.second.row.target, b.first);
   });
   std::vector<FlowCurvePoint> points;
   for (auto& [key, p] : keyed) points.push_back(std::move(p));
@@ -88,6 +91,17 @@ std::vector<FlowCurveRow> flow_curve_rows(const std::vector<FlowCurvePoint>& poi
   std::vector<FlowCurveRow> rows;
   for (const FlowCurvePoint& p : points) rows.push_back(p.row);
   return rows;
+}
+
+ControlMode selection_control_mode(const std::vector<StoredRun>& runs) {
+  std::set<std::string> modes;
+  for (const StoredRun& r : runs) modes.insert(to_string(r.control));
+  if (modes.size() > 1) {
+    std::string list;
+    for (const std::string& m : modes) list += (list.empty() ? "" : ", ") + m;
+    throw std::invalid_argument("the selected points mix control modes (" + list + ")");
+  }
+  return runs.empty() ? ControlMode::rate : runs.front().control;
 }
 
 std::vector<FitPointOutcome> fit_point_outcomes(const std::vector<FlowCurvePoint>& points,

@@ -22,6 +22,12 @@ struct StoredRun {
   QualityFlags flags;  // no_plateau and error_uncertain decide (stored_run_flags)
   RunRheology run;     // per-run means and errors; steady_state's n_retained, n_effective
                        // size an uncertain error's inflation, its reasons go into notes
+  // From the point's JSON (docs/analysis.md, "Controlled runs"): its control mode and
+  // dimensionless target (J for pressure, the stress stiffness number for stress, 0 for
+  // rate); eta_f from the stored settings (NaN when not known).
+  ControlMode control = ControlMode::rate;
+  double target = 0;
+  double eta_f = NAN;
 };
 
 // A replica of a row that is not in the row's mean, and why.
@@ -50,11 +56,16 @@ struct FlowCurvePoint {
 // out while two clean ones remain; the errors of error_uncertain replicas are inflated
 // (uncertain_error.h); combine_replicas of the runs kept gives the quantities, n_replicas
 // counts them. Flags: the union of every replica's flags other than no_plateau and
-// error_uncertain, which the choice sets. Rows sorted by phi, shear rate, then group key.
+// error_uncertain, which the choice sets. The row takes the first replica's control,
+// target and eta_f. Rows sorted by phi, shear rate, target, then group key.
 // Runs of one group must agree on phi and shear rate (std::invalid_argument).
 std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs);
 
 std::vector<FlowCurveRow> flow_curve_rows(const std::vector<FlowCurvePoint>& points);
+
+// The one control mode of the runs (rate when there are none); std::invalid_argument naming
+// the modes when they mix: a flow curve is made of one kind of rheometer run.
+ControlMode selection_control_mode(const std::vector<StoredRun>& runs);
 
 // One stored point's part in a fit whose data were index-aligned with `points`.
 struct FitPointOutcome {

@@ -24,6 +24,21 @@ constexpr QuantityColumn kQuantityColumns[] = {
     {"pressure", &RheologyQuantities::pressure},
 };
 
+constexpr QuantityColumn kControlledColumns[] = {
+    {"shear_rate_measured", &RheologyQuantities::shear_rate},
+    {"volume_fraction", &RheologyQuantities::volume_fraction},
+    {"shear_stress", &RheologyQuantities::shear_stress},
+    {"P_yy", &RheologyQuantities::pressure_yy},
+    {"mu_yy", &RheologyQuantities::mu_yy},
+    {"J_yy", &RheologyQuantities::viscous_number_yy},
+};
+
+bool any_controlled(const std::vector<FlowCurveRow>& rows) {
+  for (const FlowCurveRow& r : rows)
+    if (r.control != ControlMode::rate) return true;
+  return false;
+}
+
 std::string quoted(const std::string& field) {
   if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
   std::string out = "\"";
@@ -91,8 +106,20 @@ std::vector<std::string> flow_curve_csv_columns() {
   return c;
 }
 
+std::vector<std::string> controlled_csv_columns() {
+  std::vector<std::string> c = {"control", "target", "eta_f"};
+  for (const auto& q : kControlledColumns) {
+    c.emplace_back(q.name);
+    c.push_back(std::string(q.name) + "_err");
+  }
+  return c;
+}
+
 void write_flow_curve_csv(std::ostream& out, const std::vector<FlowCurveRow>& rows) {
-  const auto columns = flow_curve_csv_columns();
+  const bool controlled = any_controlled(rows);
+  auto columns = flow_curve_csv_columns();
+  if (controlled)
+    for (const std::string& c : controlled_csv_columns()) columns.push_back(c);
   for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? "," : "") << columns[k];
   out << '\n';
   for (const FlowCurveRow& r : rows) {
@@ -102,7 +129,15 @@ void write_flow_curve_csv(std::ostream& out, const std::vector<FlowCurveRow>& ro
       const MeanWithError& v = r.quantities.*(q.member);
       out << ',' << number(v.mean) << ',' << number(v.std_error);
     }
-    out << ',' << quoted(to_string(r.flags)) << '\n';
+    out << ',' << quoted(to_string(r.flags));
+    if (controlled) {
+      out << ',' << to_string(r.control) << ',' << number(r.target) << ',' << number(r.eta_f);
+      for (const auto& q : kControlledColumns) {
+        const MeanWithError& v = r.quantities.*(q.member);
+        out << ',' << number(v.mean) << ',' << number(v.std_error);
+      }
+    }
+    out << '\n';
   }
 }
 
@@ -113,6 +148,10 @@ std::vector<FlowCurveRow> read_flow_curve_csv(std::istream& in) {
   for (std::size_t k = 0; k < fields.size(); ++k) column[fields[k]] = k;
   for (const std::string& name : flow_curve_csv_columns())
     if (!column.count(name)) throw std::runtime_error("flow-curve CSV: missing column " + name);
+  const bool controlled = column.count("control") > 0;
+  if (controlled)
+    for (const std::string& name : controlled_csv_columns())
+      if (!column.count(name)) throw std::runtime_error("flow-curve CSV: missing column " + name);
 
   std::vector<FlowCurveRow> rows;
   while (read_record(in, fields)) {
@@ -136,6 +175,19 @@ std::vector<FlowCurveRow> read_flow_curve_csv(std::istream& in) {
       r.flags = parse_quality_flags(get("flags"));
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(std::string("flow-curve CSV: ") + e.what());
+    }
+    if (controlled) {
+      const auto mode = parse_control_mode(get("control"));
+      if (!mode)
+        throw std::runtime_error("flow-curve CSV: unknown control '" + get("control") + "'");
+      r.control = *mode;
+      r.target = parse_number(get("target"), "target");
+      r.eta_f = parse_number(get("eta_f"), "eta_f");
+      for (const auto& q : kControlledColumns) {
+        MeanWithError& v = r.quantities.*(q.member);
+        v.mean = parse_number(get(q.name), q.name);
+        v.std_error = parse_number(get(std::string(q.name) + "_err"), std::string(q.name) + "_err");
+      }
     }
     rows.push_back(std::move(r));
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/gnuplot_figure.h"
+#include "analysis/stiffness_numbers.h"
 #include "analysis/value_format.h"
 
 namespace rheo::analysis {
@@ -146,13 +147,15 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
   double j_lo = INFINITY, j_hi = -INFINITY;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const RheologyQuantities& q = rows[i].quantities;
-    const double j = q.viscous_number.mean, mu = q.mu_m.mean;
+    const MeanWithError& jv = options.normal_stress_yy ? q.viscous_number_yy : q.viscous_number;
+    const MeanWithError& muv = options.normal_stress_yy ? q.mu_yy : q.mu_m;
+    const double j = jv.mean, mu = muv.mean;
     if (!std::isfinite(j) || !(j > 0) || !std::isfinite(mu)) continue;
     const auto finite_or_zero = [](double v) { return std::isfinite(v) ? v : 0.0; };
     // xyerrorbars on a log axis: keep the lower J bar positive.
-    const double je = std::min(finite_or_zero(q.viscous_number.std_error), 0.999 * j);
+    const double je = std::min(finite_or_zero(jv.std_error), 0.999 * j);
     const std::string line = fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}\n", j, mu, je,
-                                         finite_or_zero(q.mu_m.std_error));
+                                         finite_or_zero(muv.std_error));
     (left_out.count(i) ? left_data : uncertain(rows[i]) ? uncertain_data : used_data) += line;
     j_lo = std::min(j_lo, j);
     j_hi = std::max(j_hi, j);
@@ -200,12 +203,128 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
   }
 
   std::string body = common_style(options);
-  body += "set xlabel '{/:Italic J} = {/:Italic η}_f{/:Italic γ̇}/{/:Italic P}'\n"
-          "set ylabel '{/:Italic μ}_m = {/:Italic σ}_{xy}/{/:Italic P}' offset 1,0\n"
-          "set logscale x\nset format x '10^{%L}'\nset mxtics 10\n"
+  if (options.normal_stress_yy) {
+    body += "set xlabel '{/:Italic J} = {/:Italic η}_f{/:Italic γ̇}/{/:Italic P}_{yy}'\n"
+            "set ylabel '{/:Italic μ} = {/:Italic σ}_{xy}/{/:Italic P}_{yy}' offset 1,0\n";
+  } else {
+    body += "set xlabel '{/:Italic J} = {/:Italic η}_f{/:Italic γ̇}/{/:Italic P}'\n"
+            "set ylabel '{/:Italic μ}_m = {/:Italic σ}_{xy}/{/:Italic P}' offset 1,0\n";
+  }
+  body += "set logscale x\nset format x '10^{%L}'\nset mxtics 10\n"
           "set key top left Left reverse\n";
   body += fmt::format("set xrange [{:.9g}:{:.9g}]\n", x_min, x_max);
   body += label + plot + "\n";
+  fig.render(body);
+}
+
+void plot_volume_fraction_law(const std::vector<FlowCurveRow>& rows, const FitResult* fit,
+                              const std::filesystem::path& output, const PlotOptions& options) {
+  std::set<std::size_t> left_out;
+  if (fit)
+    for (const ExcludedPoint& e : fit->excluded) left_out.insert(e.index);
+  std::string used_data, uncertain_data, left_data;
+  double j_lo = INFINITY, j_hi = -INFINITY;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double j = rows[i].target;
+    const MeanWithError& phi = rows[i].quantities.volume_fraction;
+    if (!std::isfinite(j) || !(j > 0) || !std::isfinite(phi.mean)) continue;
+    const double e = std::isfinite(phi.std_error) ? phi.std_error : 0;
+    const std::string line = fmt::format("{:.9g} {:.9g} {:.9g}\n", j, phi.mean, e);
+    (left_out.count(i) ? left_data : uncertain(rows[i]) ? uncertain_data : used_data) += line;
+    j_lo = std::min(j_lo, j);
+    j_hi = std::max(j_hi, j);
+  }
+  if (used_data.empty() && uncertain_data.empty() && left_data.empty())
+    throw std::invalid_argument("no point with a positive imposed J and a finite phi to plot");
+  const double x_min = j_lo / 2.5, x_max = j_hi * 2.5;
+
+  GnuplotFigure fig(output, options.sources_dir);
+  std::string plot;
+  const auto add = [&plot](const std::string& clause) {
+    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
+  };
+  if (!used_data.empty())
+    add(fig.data("points.dat", used_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'simulation (mean ± s.e.)'", kBlue));
+  if (!uncertain_data.empty())
+    add(fig.data("uncertain.dat", uncertain_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title '{}'", kBlue, kUncertainTitle));
+  if (!left_data.empty())
+    add(fig.data("left_out.dat", left_data) +
+        fmt::format(" using 1:2:3 with yerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
+                    "title 'left out of the fit'", kGrey));
+  if (fit && fit->converged) {
+    std::string curve;
+    for (int k = 0; k <= 300; ++k) {
+      const double j = x_min * std::pow(x_max / x_min, k / 300.0);
+      curve += fmt::format("{:.9g} {:.9g}\n", j, evaluate_fit(*fit, j));
+    }
+    std::string key = "{/:Italic φ}_m/(1 + {/:Italic J}^{1/2}), {/:Italic φ}_m = " +
+                      format_with_error(fit->value("phi_m"), fit->error("phi_m"));
+    if (fit->dof > 0) key += fmt::format(", χ^2/dof = {:.2f}", fit->chi2_per_dof);
+    add(fig.data("fit.dat", curve) +
+        fmt::format(" using 1:2 with lines lw 2.5 lc rgb '{}' title \"{}\"", kVermillion, key));
+  }
+  std::string body = common_style(options);
+  body += "set xlabel 'imposed {/:Italic J} = {/:Italic η}_f{/:Italic γ̇}/{/:Italic P}_{yy}'\n"
+          "set ylabel '{/:Italic φ}' offset 1,0\n"
+          "set logscale x\nset format x '10^{%L}'\nset mxtics 10\n"
+          "set key bottom left Left reverse\nset offsets 0, 0, graph 0.1, graph 0.25\n";
+  body += fmt::format("set xrange [{:.9g}:{:.9g}]\n", x_min, x_max);
+  body += plot + "\n";
+  fig.render(body);
+}
+
+void plot_stress_flow_curve(const std::vector<FlowCurveRow>& rows, StressCurveAxis axis,
+                            const std::filesystem::path& output, const PlotOptions& options) {
+  // One series per phi, in the order of the rows (sorted by phi).
+  std::vector<std::pair<double, std::string>> series;
+  for (const FlowCurveRow& r : rows) {
+    const MeanWithError x = axis == StressCurveAxis::kStress ? measured_stress_stiffness_number(r)
+                                                             : measured_stiffness_number(r);
+    const MeanWithError& y = r.quantities.eta_r;
+    if (!std::isfinite(x.mean) || !(x.mean > 0) || !std::isfinite(y.mean) || !(y.mean > 0))
+      continue;  // not on a log axis
+    const auto bar = [](const MeanWithError& v) {  // keep the lower bar positive
+      return std::min(std::isfinite(v.std_error) ? v.std_error : 0.0, 0.999 * v.mean);
+    };
+    if (series.empty() || series.back().first != r.phi) series.push_back({r.phi, ""});
+    series.back().second +=
+        fmt::format("{:.9g} {:.9g} {:.9g} {:.9g}\n", x.mean, y.mean, bar(x), bar(y));
+  }
+  if (series.empty())
+    throw std::invalid_argument("no point with a positive, finite eta_r and " +
+                                std::string(axis == StressCurveAxis::kStress ? "stress"
+                                                                             : "shear rate") +
+                                " to plot");
+  constexpr const char* kColours[] = {kBlue, kVermillion, "#009E73", "#CC79A7", "#E69F00",
+                                      "#56B4E9"};
+  constexpr int kPoints[] = {7, 5, 9, 11, 13, 15};
+  GnuplotFigure fig(output, options.sources_dir);
+  std::string plot;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    plot += (plot.empty() ? "plot " : ", \\\n     ") +
+            fig.data(fmt::format("phi{}.dat", k), series[k].second) +
+            fmt::format(" using 1:2:3:4 with xyerrorbars pt {} ps 1.5 lw 1.5 lc rgb '{}' "
+                        "title '{{/:Italic φ}} = {:.4g}', \\\n     '' using 1:2 with lines "
+                        "lw 1 dt 3 lc rgb '{}' notitle",
+                        kPoints[k % 6], kColours[k % 6], series[k].first, kColours[k % 6]);
+  }
+  std::string body = common_style(options);
+  if (axis == StressCurveAxis::kStress) {
+    body += "set xlabel 'Sk_{/:Italic σ} = ({/:Italic σ}_{xy}/{/:Italic η}_f)"
+            "({/:Italic ρa}^3/{/:Italic k}_n)^{1/2}'\n";
+  } else {
+    body += "set xlabel 'Sk = {/:Italic γ̇}({/:Italic ρa}^3/{/:Italic k}_n)^{1/2}'\n";
+  }
+  body += "set ylabel '{/:Italic η}_r = {/:Italic σ}_{xy}/{/:Italic η}_f{/:Italic γ̇}' "
+          "offset 1,0\n"
+          "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
+          "set mxtics 10\nset mytics 10\nset key top right\n"
+          "set offsets graph 0.1, graph 0.1, graph 0.2, graph 0.1\n";
+  body += plot + "\n";
   fig.render(body);
 }
 

@@ -52,6 +52,7 @@ struct FlowCurveArgs {
   std::string csv;
   bool json = false;
   bool include_flagged = false;
+  std::string normal_stress = "mean";  // P of rate points' Boyer fit: "mean" or "yy"
 };
 int flow_curve_command(const FlowCurveArgs& args);
 

@@ -1,6 +1,10 @@
 // `rheo-campaign flow-curve --db PATH [--campaign NAME] [--where COND] [--fit MODEL]
-// [--plot FILE] [--csv FILE] [--json] [--include-flagged]`: eta_r(phi) of the done points
-// (replicas combined), a fit, its record in the database, the table as CSV and figures.
+// [--normal-stress mean|yy] [--plot FILE] [--csv FILE] [--json] [--include-flagged]`:
+// eta_r(phi) of the done points (replicas combined), a fit, its record in the database, the
+// table as CSV and figures. The selected points' control mode decides what that is
+// (docs/analysis.md, "Controlled runs"): rate as ever; pressure phi(J) and mu(J) with
+// Boyer's laws fitted to them (--fit ignored, P = P_yy); stress eta_r against the measured
+// stress and rate, no fit. Points of different modes are refused (exit 2).
 //
 // The runs are read on the read-only query path (store/flow_curve_selection.h); --where is
 // pasted into it as one parenthesised condition on the `results` view. The store is opened
@@ -40,12 +44,21 @@ using analysis::FlowCurveFit;
 using analysis::FlowCurvePoint;
 using analysis::FlowCurveRow;
 
-// Points that differ in more than phi, and selected points not done.
-std::vector<std::string> selection_warnings(const FlowCurveSelection& selection) {
+// Points that differ in more than the curve's variables, and selected points not done. A
+// pressure campaign's curve runs over its imposed J, a stress campaign's over phi and its
+// stress (docs/analysis.md, "Controlled runs").
+std::vector<std::string> selection_warnings(const FlowCurveSelection& selection,
+                                            ControlMode mode) {
   std::vector<std::string> warnings;
   std::vector<std::string> curve_keys;
   for (const auto& [hash, key] : selection.curve_key_of) curve_keys.push_back(key);
-  if (const auto keys = analysis::differing_keys(curve_keys); !keys.empty()) {
+  std::vector<std::string> keys;
+  for (const auto& k : analysis::differing_keys(curve_keys)) {
+    const bool variable = (mode == ControlMode::pressure && k == "viscous_number") ||
+                          (mode == ControlMode::stress && k == "stress_stiffness_number");
+    if (!variable) keys.push_back(k);
+  }
+  if (!keys.empty()) {
     std::string list;
     for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
     warnings.push_back("the selected points differ in more than phi (" + list +
@@ -57,12 +70,27 @@ std::vector<std::string> selection_warnings(const FlowCurveSelection& selection)
   return warnings;
 }
 
+analysis::NormalStress normal_stress(const FlowCurveArgs& args, ControlMode mode) {
+  return mode == ControlMode::pressure || args.normal_stress == "yy" ? analysis::NormalStress::kYY
+                                                                     : analysis::NormalStress::kMean;
+}
+
 std::vector<FlowCurveFit> run_fits(const std::vector<FlowCurveRow>& rows,
-                                   const FlowCurveArgs& args, analysis::BoyerFit* boyer) {
+                                   const FlowCurveArgs& args, ControlMode mode,
+                                   analysis::BoyerFit* boyer) {
   std::vector<FlowCurveFit> fits;
-  if (args.fit == "boyer") {
-    *boyer = analysis::fit_boyer(analysis::volume_fraction_fit_data(rows, args.include_flagged),
-                                 analysis::friction_fit_data(rows, args.include_flagged));
+  const analysis::NormalStress normal = normal_stress(args, mode);
+  if (mode == ControlMode::stress) return fits;  // eta_r(sigma), eta_r(gdot): no model fitted
+  if (mode == ControlMode::pressure) {
+    *boyer = analysis::fit_boyer_imposed_pressure(
+        analysis::phi_of_j_fit_data(rows, args.include_flagged),
+        analysis::friction_fit_data(rows, args.include_flagged, normal));
+    fits.push_back({boyer->volume_fraction, std::nullopt});
+    fits.push_back({boyer->friction, std::nullopt});
+  } else if (args.fit == "boyer") {
+    *boyer = analysis::fit_boyer(
+        analysis::volume_fraction_fit_data(rows, args.include_flagged, normal),
+        analysis::friction_fit_data(rows, args.include_flagged, normal));
     fits.push_back({boyer->volume_fraction, std::nullopt});
     fits.push_back({boyer->friction, std::nullopt});
   } else if (args.fit == "free") {
@@ -109,8 +137,11 @@ void record_fits(std::vector<FlowCurveFit>& fits, const std::vector<FlowCurvePoi
   }
 }
 
-fs::path friction_plot_path(const fs::path& plot) {
-  return plot.parent_path() / (plot.stem().string() + "_mu_J" + plot.extension().string());
+// The second figure next to --plot F: F_mu_J (mu against J) or, for a stress-controlled
+// campaign, F_eta_gdot (eta_r against the measured rate).
+fs::path companion_plot_path(const fs::path& plot, ControlMode mode) {
+  const char* suffix = mode == ControlMode::stress ? "_eta_gdot" : "_mu_J";
+  return plot.parent_path() / (plot.stem().string() + suffix + plot.extension().string());
 }
 
 // The CSV table and the figures the arguments ask for, listed in report->files; the error
@@ -118,24 +149,42 @@ fs::path friction_plot_path(const fs::path& plot) {
 std::string write_files(const FlowCurveArgs& args, const std::vector<FlowCurveRow>& rows,
                         const analysis::BoyerFit& boyer, analysis::FlowCurveReport* report) {
   auto& files = report->files;
+  const ControlMode mode = report->control;
   try {
     if (!args.csv.empty()) {
       analysis::write_flow_curve_csv(fs::path(args.csv), rows);
       files["csv"] = args.csv;
     }
-    if (!args.plot.empty()) {
-      analysis::PlotOptions options;
-      if (!args.campaign.empty()) options.title = "campaign " + args.campaign;
+    analysis::PlotOptions options;
+    if (!args.campaign.empty()) options.title = "campaign " + args.campaign;
+    options.normal_stress_yy = normal_stress(args, mode) == analysis::NormalStress::kYY;
+    const fs::path companion = companion_plot_path(args.plot, mode);
+    if (!args.plot.empty() && mode == ControlMode::stress) {
+      analysis::plot_stress_flow_curve(rows, analysis::StressCurveAxis::kStress, args.plot,
+                                       options);
+      files["plot"] = args.plot;
+      analysis::plot_stress_flow_curve(rows, analysis::StressCurveAxis::kShearRate, companion,
+                                       options);
+      files["plot_eta_gdot"] = companion.string();
+    } else if (!args.plot.empty() && mode == ControlMode::pressure) {
+      analysis::plot_volume_fraction_law(rows, &boyer.volume_fraction, args.plot, options);
+      files["plot"] = args.plot;
+      try {
+        analysis::plot_friction_law(rows, &boyer, companion, options);
+        files["plot_mu_J"] = companion.string();
+      } catch (const std::invalid_argument& e) {
+        report->warnings.push_back(fmt::format("no mu(J) figure: {}", e.what()));
+      }
+    } else if (!args.plot.empty()) {
       const FitResult* viscosity_fit = args.fit == "boyer" || report->fits.empty()
                                            ? nullptr
                                            : &report->fits.front().result;
       analysis::plot_viscosity_curve(rows, viscosity_fit, args.plot, options);
       files["plot"] = args.plot;
-      const fs::path friction = friction_plot_path(args.plot);
       try {
-        analysis::plot_friction_law(rows, args.fit == "boyer" ? &boyer : nullptr, friction,
+        analysis::plot_friction_law(rows, args.fit == "boyer" ? &boyer : nullptr, companion,
                                     options);
-        files["plot_mu_J"] = friction.string();
+        files["plot_mu_J"] = companion.string();
       } catch (const std::invalid_argument& e) {
         report->warnings.push_back(fmt::format("no mu_m(J) figure: {}", e.what()));
       }
@@ -152,8 +201,7 @@ int flow_curve_command(const FlowCurveArgs& args) {
   check_existing_db_path(args.db_path);
   if (!args.where.empty()) check_where_condition(args.where);
   if (!args.plot.empty()) {
-    check_output_file("--plot", args.plot);
-    check_output_file("--plot", friction_plot_path(args.plot).string());  // its companion
+    check_output_file("--plot", args.plot);  // its companion once the mode is known, below
     try {
       analysis::gnuplot_terminal_for(args.plot);
     } catch (const std::invalid_argument&) {
@@ -167,20 +215,33 @@ int flow_curve_command(const FlowCurveArgs& args) {
     const auto store = ResultsStore::open_read_only(args.db_path);
     selection = select_flow_curve_runs(store, args.campaign, args.where);
   }
+  ControlMode mode = ControlMode::rate;
+  try {
+    mode = analysis::selection_control_mode(selection.runs);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(args.campaign.empty() ? "--where" : "--campaign",
+                     args.campaign.empty() ? args.where : args.campaign,
+                     std::string(e.what()) + ": select one mode with --campaign or --where");
+  }
+  if (!args.plot.empty())
+    check_output_file("--plot", companion_plot_path(args.plot, mode).string());
+
   analysis::FlowCurveReport report;
+  report.control = mode;
+  report.normal_stress = normal_stress(args, mode) == analysis::NormalStress::kYY ? "yy" : "mean";
   report.db_path = args.db_path;
   report.campaign = args.campaign;
   report.where = args.where;
   report.include_flagged = args.include_flagged;
   report.n_runs = selection.runs.size();
   report.points = analysis::group_replicas(selection.runs);
-  report.warnings = selection_warnings(selection);
+  report.warnings = selection_warnings(selection, mode);
   const auto& points = report.points;
   const std::vector<FlowCurveRow> rows = analysis::flow_curve_rows(points);
 
   analysis::BoyerFit boyer;
   if (!points.empty()) {
-    report.fits = run_fits(rows, args, &boyer);
+    report.fits = run_fits(rows, args, mode, &boyer);
     record_fits(report.fits, points, args);
   }
 

@@ -117,6 +117,10 @@ int main(int argc, char** argv) {
   flow_cmd->add_flag("--include-flagged", flow.include_flagged,
                      "fit flagged points too (error_uncertain points are fitted anyway, "
                      "with inflated errors)");
+  flow_cmd->add_option("--normal-stress", flow.normal_stress,
+                       "P of the Boyer fit of fixed-volume points: mean (P = tr/3) or yy "
+                       "(P_yy, as pressure-imposed points always are)")
+      ->default_val("mean")->check(CLI::IsMember({"mean", "yy"}));
 
   SeriesArgs series;
   auto* series_cmd = app.add_subcommand("series", "eta_r against strain for one point");

@@ -2,7 +2,10 @@
 
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/analysis_record.h"
 #include "analysis/point_keys.h"
@@ -55,6 +58,21 @@ void check_campaign_known(const ResultsStore& store, const std::string& campaign
   }
 }
 
+// The control mode and dimensionless target of a point's canonical JSON (keys written only
+// when not the default, spec/point_hash.cpp): J under pressure, the stress stiffness number
+// under stress, 0 under rate.
+void read_control(const std::string& point_json, analysis::StoredRun& run) {
+  const auto j = nlohmann::json::parse(point_json, nullptr, false);
+  if (!j.is_object()) return;
+  const auto mode = parse_control_mode(j.value("control", std::string("rate")));
+  if (!mode) throw std::runtime_error("unknown control mode in point " + run.point_hash);
+  run.control = *mode;
+  const char* key = run.control == ControlMode::pressure ? "viscous_number"
+                    : run.control == ControlMode::stress  ? "stress_stiffness_number"
+                                                          : nullptr;
+  if (key && j.contains(key) && j[key].is_number()) run.target = j[key].get<double>();
+}
+
 // One row of the done-runs statement below.
 analysis::StoredRun stored_run(const std::vector<QueryValue>& row,
                                std::map<std::string, std::string>* curve_key_of) {
@@ -67,6 +85,8 @@ analysis::StoredRun stored_run(const std::vector<QueryValue>& row,
   run.flags = analysis::parse_quality_flags(text_value(row[5]).value_or(""));
   const std::string point_json = text_value(row[6]).value_or("{}");
   run.replica_group = analysis::replica_group_key(point_json);
+  run.eta_f = eta_f;
+  read_control(point_json, run);
   (*curve_key_of)[run.point_hash] = analysis::flow_curve_key(point_json);
   if (const auto analysis_json = text_value(row[7])) {
     run.run = analysis::run_rheology_from_json(*analysis_json, run.shear_rate, eta_f);
@@ -74,10 +94,7 @@ analysis::StoredRun stored_run(const std::vector<QueryValue>& row,
     run.flags = analysis::stored_run_flags(run.flags, *analysis_json);
   } else {  // no analysis record: eta_r alone
     run.run.quantities = {};
-    for (auto* q : {&run.run.quantities.pressure, &run.run.quantities.eta_n,
-                    &run.run.quantities.n1, &run.run.quantities.n2, &run.run.quantities.mu_m,
-                    &run.run.quantities.viscous_number})
-      *q = {kNaN, kNaN};
+    for (auto m : analysis::kRheologyQuantityMembers) run.run.quantities.*m = {kNaN, kNaN};
     run.run.quantities.eta_r = {number_value(row[8]), number_value(row[9])};
   }
   run.run.steady_state.no_plateau = run.flags.count(analysis::QualityFlag::kNoPlateau) > 0;
