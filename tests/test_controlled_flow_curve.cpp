@@ -17,6 +17,7 @@
 #include "analysis/analysis_record.h"
 #include "analysis/fit_data_from_table.h"
 #include "analysis/flow_curve_rows.h"
+#include "analysis/flow_curve_table.h"
 #include "analysis/gnuplot_figure.h"
 #include "analysis/stiffness_numbers.h"
 #include "analysis/viscosity_fits.h"
@@ -179,6 +180,28 @@ TEST_F(ControlledFlowCurve, PressurePointsGiveBoyersLawsDirectly) {
   EXPECT_NEAR(fit.volume_fraction.value("phi_m"), kPhiM, 1e-10);  // exact data
   EXPECT_NEAR(fit.friction.value("mu1"), kMu1, 1e-6);
   EXPECT_NEAR(fit.friction.value("J0"), kJ0, 1e-6);
+}
+
+TEST_F(ControlledFlowCurve, TheCsvOfAControlledCampaignRoundTrips) {
+  const auto store = ResultsStore::open_read_only(db);
+  const auto rows = analysis::flow_curve_rows(
+      analysis::group_replicas(select_flow_curve_runs(store, "stress", "").runs));
+  std::stringstream csv;
+  analysis::write_flow_curve_csv(csv, rows);
+  EXPECT_NE(csv.str().find(",flags,control,target,eta_f,shear_rate_measured,"),
+            std::string::npos);
+  const auto back = analysis::read_flow_curve_csv(csv);
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(back[k].control, ControlMode::stress);
+    EXPECT_EQ(back[k].target, rows[k].target);
+    EXPECT_EQ(back[k].eta_f, rows[k].eta_f);
+    for (auto m : analysis::kRheologyQuantityMembers) {
+      const MeanWithError a = rows[k].quantities.*m, b = back[k].quantities.*m;
+      if (std::isnan(a.mean)) EXPECT_TRUE(std::isnan(b.mean));
+      else EXPECT_EQ(a.mean, b.mean);
+    }
+  }
 }
 
 TEST_F(ControlledFlowCurve, StressPointsCarryTheirTargetAndMeasuredAxes) {
