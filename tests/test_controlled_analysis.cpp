@@ -102,12 +102,14 @@ TEST(ControlledAnalysis, StressControlCutsAfterTheRateTransient) {
   const double eta_expected = r.target / (kEtaF * r.rate_ss);
   const MeanWithError& eta = run.quantities.eta_r;
   EXPECT_NEAR(eta.mean, eta_expected, 2 * eta.std_error);
-  EXPECT_NEAR(eta.std_error / eta.mean, rate.std_error / rate.mean, 0.5 * rate.std_error / rate.mean)
+  const double rate_relative = rate.std_error / rate.mean;
+  EXPECT_NEAR(eta.std_error / eta.mean, rate_relative, 0.5 * rate_relative)
       << "eta_r's relative error is the rate's and the stress's combined (stress: 2 %, g = 10)";
   EXPECT_EQ(run.steady_state.mean, eta.mean);  // the steady state reports eta_r's ratio
 
   // sigma_xy, P_yy and their ratios; phi is the fixed one, exact.
-  EXPECT_NEAR(run.quantities.shear_stress.mean, r.target, 2 * run.quantities.shear_stress.std_error);
+  EXPECT_NEAR(run.quantities.shear_stress.mean, r.target,
+              2 * run.quantities.shear_stress.std_error);
   EXPECT_NEAR(run.quantities.mu_yy.mean, r.mu, 2 * run.quantities.mu_yy.std_error);
   const double j = kEtaF * r.rate_ss * r.mu / r.target;
   EXPECT_NEAR(run.quantities.viscous_number_yy.mean, j,

@@ -71,8 +71,8 @@ std::vector<std::string> selection_warnings(const FlowCurveSelection& selection,
 }
 
 analysis::NormalStress normal_stress(const FlowCurveArgs& args, ControlMode mode) {
-  return mode == ControlMode::pressure || args.normal_stress == "yy" ? analysis::NormalStress::kYY
-                                                                     : analysis::NormalStress::kMean;
+  const bool yy = mode == ControlMode::pressure || args.normal_stress == "yy";
+  return yy ? analysis::NormalStress::kYY : analysis::NormalStress::kMean;
 }
 
 std::vector<FlowCurveFit> run_fits(const std::vector<FlowCurveRow>& rows,
