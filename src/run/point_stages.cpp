@@ -193,7 +193,8 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
         reason = "unstable";
         decision = 1;
       } else {
-        const auto run = analysis::analyse_run(series, s.shear_rate, s.fluid_viscosity);
+        const auto run =
+            analysis::analyse_run(series, run_control(point, s), s.fluid_viscosity);
         eta_r = run.quantities.eta_r.mean;
         rel_error = std::abs(run.quantities.eta_r.std_error / eta_r);
         const ChunkDecision next = decide_after_chunk(

@@ -102,9 +102,25 @@ ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSetti
   return stats;
 }
 
+analysis::RunControl run_control(const DimensionlessPoint& point,
+                                 const LammpsSettings& settings) {
+  analysis::RunControl control;
+  control.mode = settings.control;
+  control.volume_fraction = point.phi;
+  control.shear_rate = settings.shear_rate;
+  if (settings.control == ControlMode::stress) {
+    control.shear_rate = settings.stress_rate_scale;
+    control.target = settings.target_stress;
+  } else if (settings.control == ControlMode::pressure) {
+    control.target = settings.target_pressure;
+  }
+  return control;
+}
+
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings, const ContactStatistics& contacts) {
-  const auto run = analysis::analyse_run(series, settings.shear_rate, settings.fluid_viscosity);
+  const auto run = analysis::analyse_run(series, run_control(point, settings),
+                                         settings.fluid_viscosity);
   const auto& q = run.quantities;
   const auto& ss = run.steady_state;
 
@@ -113,8 +129,13 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
   result.eta_r_err = finite(q.eta_r.std_error);
   result.n_samples = static_cast<std::int64_t>(ss.n_retained);
   result.steady_from_strain = finite(ss.cut_strain);
+  // Under imposed stress the flow's Stokes number is the measured rate's.
+  const double stokes_number =
+      settings.control == ControlMode::stress
+          ? point.stress_stokes_number * q.shear_rate.mean / settings.stress_rate_scale
+          : point.stokes_number;
   result.quality_flags = analysis::to_string(analysis::quality_flags(
-      ss, contacts.mean_overlap_over_a, point.stokes_number, settings.realised_a_over_L));
+      ss, contacts.mean_overlap_over_a, stokes_number, settings.realised_a_over_L));
 
   result.analysis_json =
       analysis::analysis_record_json(run, contacts.mean_overlap_over_a, contacts.contact_number);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "run/log_parser.h"
+#include "analysis/run_control.h"
 #include "analysis/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
@@ -34,6 +35,10 @@ struct ContactStatistics {
   std::optional<double> contact_number;
 };
 ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSettings& settings);
+
+// What the point's rheometer held, for the analysis (analysis/run_control.h): the mode, the
+// imposed rate (stress: the rate scale sigma/eta_f), the target and the fixed phi.
+analysis::RunControl run_control(const DimensionlessPoint& point, const LammpsSettings& settings);
 
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings,

@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <cmath>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "common/input_error.h"
@@ -334,14 +336,19 @@ void ResultsStore::finish_run(std::int64_t run_id, const StressSeries& series,
   }
 
   auto sample = db.prepare(
-      "INSERT INTO stress_samples (run_id, step, time, strain, pxx, pyy, pzz, pxy, pxz, pyz) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO stress_samples (run_id, step, time, strain, pxx, pyy, pzz, pxy, pxz, pyz, "
+      "shear_rate, volume_fraction) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (std::size_t k = 0; k < series.samples.size(); ++k) {
     const StressSample& s = series.samples[k];
     try {
-      sample.bind_all(run_id, s.step, s.time, shear_rate * s.time, s.pressure[0],
+      // fix rheo/control's outputs where the run has them (NULL otherwise).
+      const auto control_output = [](double x) {
+        return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
+      };
+      sample.bind_all(run_id, s.step, s.time, sample_strain(s, shear_rate), s.pressure[0],
                       s.pressure[1], s.pressure[2], s.pressure[3], s.pressure[4],
-                      s.pressure[5]);
+                      s.pressure[5], control_output(s.shear_rate),
+                      control_output(s.volume_fraction));
       sample.run();
       sample.reset();
     } catch (const sqlite::SqliteError& e) {
@@ -436,8 +443,8 @@ void ResultsStore::heartbeat(std::int64_t run_id) {
 StressSeries ResultsStore::stress_series(std::int64_t run_id) const {
   std::lock_guard lock(impl_->mutex);
   auto statement = impl_->db.prepare(
-      "SELECT step, time, pxx, pyy, pzz, pxy, pxz, pyz FROM stress_samples "
-      "WHERE run_id = ? ORDER BY step");
+      "SELECT step, time, pxx, pyy, pzz, pxy, pxz, pyz, strain, shear_rate, volume_fraction "
+      "FROM stress_samples WHERE run_id = ? ORDER BY step");
   statement.bind(1, run_id);
   StressSeries series;
   while (statement.step()) {
@@ -445,6 +452,12 @@ StressSeries ResultsStore::stress_series(std::int64_t run_id) const {
     sample.step = statement.column_int(0);
     sample.time = statement.column_double(1);
     for (int c = 0; c < 6; ++c) sample.pressure[c] = statement.column_double(2 + c);
+    // A run under fix rheo/control: its rate, phi and accumulated strain (else NaN).
+    const auto rate = statement.column_optional_double(9);
+    const auto phi = statement.column_optional_double(10);
+    if (rate || phi) sample.strain = statement.column_double(8);
+    if (rate) sample.shear_rate = *rate;
+    if (phi) sample.volume_fraction = *phi;
     series.samples.push_back(sample);
   }
   return series;

@@ -196,6 +196,24 @@ ALTER TABLE runs ADD COLUMN origin TEXT;
 CREATE UNIQUE INDEX runs_by_origin ON runs(origin) WHERE origin IS NOT NULL;
 )sql";
 
+// Version 4 (docs/control.md): fix rheo/control's outputs beside each sample, the shear
+// rate and the volume fraction (NULL in runs without the fix: the imposed rate, a fixed
+// volume); the strain column then holds the fix's accumulated strain. The samples view
+// divides by the sample's own rate where there is one.
+constexpr std::string_view kSchemaV4Control = R"sql(
+ALTER TABLE stress_samples ADD COLUMN shear_rate REAL;
+ALTER TABLE stress_samples ADD COLUMN volume_fraction REAL;
+DROP VIEW samples;
+CREATE VIEW samples AS
+SELECT s.run_id, r.point_hash, s.step, s.time, s.strain, s.pxx, s.pyy, s.pzz, s.pxy,
+       s.pxz, s.pyz, -s.pxy / (p.fluid_viscosity * COALESCE(s.shear_rate, p.shear_rate))
+       AS eta_r, COALESCE(s.shear_rate, p.shear_rate) AS shear_rate,
+       COALESCE(s.volume_fraction, p.phi) AS volume_fraction
+FROM stress_samples s
+JOIN runs r ON r.id = s.run_id
+JOIN points p ON p.point_hash = r.point_hash;
+)sql";
+
 // The version new_database_schema() creates. Migrations appended later are applied to a
 // new file after it, in the same transaction, like to any older file.
 constexpr int kNewDatabaseVersion = 3;
@@ -236,7 +254,7 @@ const std::string& new_database_schema() {
 
 const std::vector<Migration>& schema_migrations() {
   static const std::vector<Migration> migrations = {
-      {1, schema_v1()}, {2, kSchemaV2Fits}, {3, kSchemaV3Scaling}};
+      {1, schema_v1()}, {2, kSchemaV2Fits}, {3, kSchemaV3Scaling}, {4, kSchemaV4Control}};
   return migrations;
 }
 
