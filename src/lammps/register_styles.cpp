@@ -3,6 +3,7 @@
 #include "force.h"
 #include "lammps.h"
 #include "lammps/fix_stop_on_signal.h"
+#include "lammps/pair_granular_clm.h"
 #include "lammps/pair_lubricate_bmpoly_simd.h"
 #include "modify.h"
 
@@ -13,6 +14,7 @@ namespace rheo {
 // creator picks the reference style or a vector variant for the CPU.
 void register_styles(LAMMPS_NS::LAMMPS* lmp) {
   (*lmp->force->pair_map)["lubricate/bmpoly"] = &LAMMPS_NS::create_pair_lubricate_bmpoly;
+  (*lmp->force->pair_map)["granular/clm"] = &LAMMPS_NS::PairGranularCLM::creator;
   (*lmp->modify->fix_map)["rheo/stop_on_signal"] = &LAMMPS_NS::FixStopOnSignal::creator;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Registers rheo-campaign's own LAMMPS styles (lubricate/bmpoly,
+// Registers rheo-campaign's own LAMMPS styles (lubricate/bmpoly, granular/clm,
 // fix rheo/stop_on_signal) in a LAMMPS instance.
 // Must be called for every new instance and again after every `clear`.
 namespace LAMMPS_NS {
