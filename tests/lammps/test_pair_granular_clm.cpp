@@ -489,17 +489,19 @@ int run_lmp(const std::string& input, std::string* text) {
 }
 
 // Two touching spheres of two types, the given pair_coeff lines, one step.
-std::string scene(const std::string& coeff_lines) {
+std::string scene(const std::string& coeff_lines,
+                  const std::string& pair_style = "pair_style granular/clm") {
   return "atom_style sphere\ncomm_modify vel yes\nboundary p p p\n"
          "region reg block 0 10 0 10 0 10 units box\ncreate_box 2 reg\n"
          "create_atoms 1 single 4 5 5 units box\ncreate_atoms 2 single 5.9 5 5 units box\n"
-         "set group all diameter 2\npair_style granular/clm\n" + coeff_lines +
+         "set group all diameter 2\n" + pair_style + "\n" + coeff_lines +
          "\nfix 1 all nve/sphere\nrun 1\n";
 }
 
-void expect_refused(const std::string& coeff_lines, const std::string& message) {
+void expect_refused(const std::string& coeff_lines, const std::string& message,
+                    const std::string& pair_style = "pair_style granular/clm") {
   std::string out;
-  EXPECT_NE(run_lmp(scene(coeff_lines), &out), 0) << out;
+  EXPECT_NE(run_lmp(scene(coeff_lines, pair_style), &out), 0) << out;
   EXPECT_NE(out.find("ERROR: " + message), std::string::npos) << out;
 }
 
@@ -527,6 +529,15 @@ TEST(PairGranularClmRefusals, MissingCoefficientsAreRefused) {
                  "F_CL for granular/clm needs 6 numbers, got 5");
   // type 2 never given: nothing to mix from
   expect_refused("pair_coeff 1 1 1000 0 800 0 0.5 2", "All pair coeffs are not set");
+}
+
+TEST(PairGranularClmRefusals, SettingsAndASecondInstanceAreRefused) {
+  expect_refused("pair_coeff * * 1000 0 800 0 0.5 2",
+                 "Illegal pair_style granular/clm command: it takes no arguments",
+                 "pair_style granular/clm 0.5");
+  // the springs' fix has one fixed ID (restart files): one instance per simulation
+  expect_refused("", "pair_style granular/clm can be used once per simulation only",
+                 "pair_style hybrid/overlay granular/clm granular/clm");
 }
 
 
