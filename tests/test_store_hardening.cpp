@@ -26,6 +26,7 @@
 #include "store/read_only_open.h"
 #include "store/read_only_query.h"
 #include "store/results_store.h"
+#include "store/schema.h"
 #include "store/sqlite_connection.h"
 
 namespace rheo {
@@ -114,7 +115,7 @@ TEST(ConcurrentCreation, EightProcessesOpenANewFileAtOnceWithoutFailureOrDuplica
     EXPECT_EQ(count(db, "points"), 4);
     EXPECT_EQ(count(db, "campaign_points"), 4);
     sqlite::Connection connection(db, SQLITE_OPEN_READONLY);
-    EXPECT_EQ(connection.scalar_int("PRAGMA user_version"), 3);
+    EXPECT_EQ(connection.scalar_int("PRAGMA user_version"), latest_schema_version());
   }
 }
 

@@ -75,7 +75,10 @@ int any_rank_stop_signal(MPI_Comm comm) {
 // the file as complete).
 int interrupted(LammpsInstance& lmp, int rank, int signal) {
   const long long step = lmp.current_step();
-  lmp.command("write_restart " + restart_file(step));
+  // noinit: without it, this LAMMPS rebuilds the ghosts before fix NEIGH_HISTORY copies the
+  // contact springs out of the neighbour list, and springs across a periodic boundary are
+  // lost (seen with pair granular and granular/clm: 6-9 of ~300 per file).
+  lmp.command("write_restart " + restart_file(step) + " noinit");
   lmp.flush_log();
   if (rank == 0) {
     std::printf("interrupted by signal %d at step %lld: restart.%lld written\n", signal, step,

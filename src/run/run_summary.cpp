@@ -12,6 +12,7 @@
 #include "analysis/analysis_record.h"
 #include "analysis/quality_flags.h"
 #include "analysis/rheology_quantities.h"
+#include "render/point_folder.h"
 
 namespace rheo {
 
@@ -65,14 +66,19 @@ std::optional<std::string> instability_reason(const StressSeries& series,
 void attach_worker_records(PointResult& result, const std::string& point_dir) {
   nlohmann::json record = nlohmann::json::parse(result.analysis_json, nullptr, false);
   if (record.is_discarded()) return;
-  for (const char* name : {"creation", "stop", "control"}) {
-    std::ifstream in(std::filesystem::path(point_dir) / (std::string(name) + ".json"));
+  // control.json goes under "controller": "control" is the analysis's own (its RunControl).
+  const std::pair<const char*, const char*> records[] = {
+      {kCreationRecordFile, "creation"}, {kStopRecordFile, "stop"},
+      {kControlRecordFile, "controller"}};
+  for (const auto& [file, key] : records) {
+    std::ifstream in(std::filesystem::path(point_dir) / file);
     if (!in) continue;
     const auto value = nlohmann::json::parse(in, nullptr, false);
-    if (!value.is_discarded()) record[name] = value;
+    if (!value.is_discarded()) record[key] = value;
   }
   // A flow that arrested under imposed stress (control.json) is flagged, never averaged.
-  if (record.contains("control") && record["control"].value("status", "") == "arrested") {
+  if (record.contains("controller") &&
+      record["controller"].value("status", "") == "arrested") {
     auto flags = analysis::parse_quality_flags(result.quality_flags);
     flags.insert(analysis::QualityFlag::kArrested);
     result.quality_flags = analysis::to_string(flags);
