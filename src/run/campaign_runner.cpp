@@ -229,9 +229,14 @@ class CampaignRun {
                        Clock::now(), LogProgress((dir / kRunLogFile).string())});
     unpublished_ = true;
     if (options_.show_progress)
-      fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {} shear steps)\n", started_,
+      fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {})\n", started_,
                  share_.size(), record.hash, record.point.phi,
-                 record.settings.n_large + record.settings.n_small, record.settings.run_steps);
+                 record.settings.n_large + record.settings.n_small,
+                 // Under imposed stress the rate, hence the step count, is an output.
+                 record.settings.control == ControlMode::stress
+                     ? fmt::format("imposed stress {:.4g}, until strain {:g}",
+                                   record.settings.target_stress, record.point.strain)
+                     : fmt::format("{} shear steps", record.settings.run_steps));
     std::fflush(stdout);
   }
 

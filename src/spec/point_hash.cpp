@@ -45,6 +45,8 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   // Keys added after the first release enter only with non-default values, so the hashes
   // of existing points (and their stored results) stay valid.
   auto all = fields;
+  // A stress point's rate numbers are not given (its own are on the stress scale).
+  if (p.control == ControlMode::stress) all.erase("stiffness_number"), all.erase("stokes_number");
   if (p.allow_unstable) all["allow_unstable"] = "true";
   if (p.creation_timestep) all["creation_timestep"] = canonical_real(*p.creation_timestep);
   if (p.creation_time) all["creation_time"] = canonical_real(*p.creation_time);
