@@ -221,8 +221,10 @@ void FixRheoControl::start_segment(bigint step, bigint horizon)
     domain->h_rate[5] = (segment_.tilt_stop - segment_.tilt) / delt;
   else
     domain->h_rate[5] = rate_ * ly;
-  domain->h_rate[1] = eps_yy_ * ly;
-  domain->h_ratelo[1] = -0.5 * domain->h_rate[1];
+  // The y extent moves by an affine remap of the positions (move_box), not as a flow:
+  // h_rate[1] stays 0 (docs/control.md, "Why the dilation is no flow").
+  domain->h_rate[1] = 0.0;
+  domain->h_ratelo[1] = 0.0;
 }
 
 // fix deform's end_of_step for xy (and y trate), in its order of operations.
@@ -269,18 +271,22 @@ void FixRheoControl::move_box(bigint step)
     if (flip_) next_reneighbor = update->ntimestep + 1;
   }
 
-  if (pressure_mode_) {
+  if (pressure_mode_ && eps_yy_ != 0.0) {
+    // As fix deform's `remap x`, for y alone: each position keeps its fraction of L_y
+    // (so its fractional x in the tilted box too), the velocities stay.
+    const double old_ylo = domain->boxlo[1];
+    const double scale = (yhi - ylo) / (domain->boxhi[1] - old_ylo);
+    double **x = atom->x;
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit) x[i][1] = ylo + (x[i][1] - old_ylo) * scale;
     domain->boxlo[1] = ylo;
     domain->boxhi[1] = yhi;
   }
   domain->xy = tilt;
   domain->set_global_box();
   domain->set_local_box();
-  if (pressure_mode_ && eps_yy_ != 0.0) {
-    domain->h_rate[1] = eps_yy_ * domain->yprd;
-    domain->h_ratelo[1] = -0.5 * domain->h_rate[1];
-    domain->h_rate[5] = rate_ * domain->yprd;
-  }
+  if (pressure_mode_ && eps_yy_ != 0.0) domain->h_rate[5] = rate_ * domain->yprd;
   if (force->kspace) force->kspace->setup();
 }
 

@@ -16,10 +16,12 @@
                                      T, |d ln L_y / dt| <= Emax, volume fraction kept in
                                      [0.05, phi_max]
 
-   Moves the box as `fix deform 1 xy erate R remap v` (plus `y trate`) does: domain->h_rate
-   and h_ratelo carry the rates (lubricate/bmpoly's imposed flow, remapped and ghost
+   Shears the box as `fix deform 1 xy erate R remap v` does: domain->h_rate[5] and
+   h_ratelo carry the rate (lubricate/bmpoly's imposed flow, remapped and ghost
    velocities), the tilt flips as with `flip yes`. At a constant rate with no pressure
-   target the box, and so the run, is fix deform's bit for bit.
+   target the box, and so the run, is fix deform's bit for bit. The y extent moves as
+   `fix deform y trate ... remap x` would for y alone: the positions are remapped
+   affinely, h_rate[1] stays 0 (no dilational flow: docs/control.md).
 
    Output (global vector, intensive, every step): [1] shear rate, [2] strain rate of
    L_y, [3] volume fraction, [4] status (0 running, 1 arrested, 2 unreachable: rate

@@ -48,12 +48,10 @@ inline constexpr double kMaxRateOverScale = 10.0;
 inline constexpr double kArrestRateOverScale = 1e-4;
 // Imposed pressure: d ln L_y / dt = (P_yy/P_t - 1) / (kPressureControlStrain / gamma_dot),
 // at most kMaxDilationPerStrain per unit strain, the box never denser than
-// kMaxControlledPhi (no flowing state is denser than random close packing). P_yy answers a
-// dilation rate at once through the lubrication squeeze, P_yy = P_s - zeta eps_dot with
-// zeta gamma_dot / P ~ 8 (measured: phi 0.55-0.57, J = 0.01, N = 224): a time constant
-// below that many strains makes the updates alternate between the clamps (seen at 5).
-// 40 keeps a factor 5; the packing's own response, d ln P / d ln L_y ~ 2 phi/(phi_m - phi),
-// still settles phi within a few strains (docs/control.md).
+// kMaxControlledPhi (no flowing state is denser than random close packing). The
+// packing's stiffness K = -d ln P_yy / d ln L_y (up to k_n / (P a) with contacts) needs
+// K dt_c / T << 1, and its response once it flows, K ~ 2 phi/(phi_m - phi), settles phi
+// within a few strains at 40 (docs/control.md).
 inline constexpr double kPressureControlStrain = 40.0;
 inline constexpr double kMaxDilationPerStrain = 0.1;
 inline constexpr double kMaxControlledPhi = 0.70;

@@ -206,17 +206,16 @@ TEST(FixRheoControl, PressureTargetMovesTheGradientExtent) {
     if (target > 1) {
       EXPECT_EQ(eps, -0.5);
       EXPECT_LT(d->yprd, yhi - ylo);
-      EXPECT_LT(d->h_rate[1], 0.0);
     } else {
       EXPECT_EQ(eps, 0.5);
       EXPECT_GT(d->yprd, yhi - ylo);
-      EXPECT_GT(d->h_rate[1], 0.0);
     }
     // L_y = L_y0 exp(eps t) after the first update (step 10) at the clamp: 1e-12.
     EXPECT_NEAR(d->yprd, (yhi - ylo) * std::exp(eps * 190 * 1e-4), 1e-12 * d->yprd);
     EXPECT_NEAR(0.5 * (d->boxlo[1] + d->boxhi[1]), 0.5 * (ylo + yhi), 1e-12);
-    EXPECT_DOUBLE_EQ(d->h_rate[1], eps * d->yprd);
-    EXPECT_EQ(d->h_ratelo[1], -0.5 * d->h_rate[1]);
+    // The dilation is an affine remap of the positions, no flow (docs/control.md).
+    EXPECT_EQ(d->h_rate[1], 0.0);
+    EXPECT_EQ(d->h_ratelo[1], 0.0);
     EXPECT_NEAR(d->h_rate[5], 0.5 * d->yprd, 1e-12);
     double volume = 0;
     for (int i = 0; i < l.lmp->atom->nlocal; i++)
@@ -224,6 +223,37 @@ TEST(FixRheoControl, PressureTargetMovesTheGradientExtent) {
     const double phi = volume / (d->xprd * d->yprd * d->zprd);
     EXPECT_NEAR(fix->compute_vector(2), phi, 1e-14 * phi);
     EXPECT_EQ(fix->compute_vector(3), 0.0);
+  }
+}
+
+TEST(FixRheoControl, DilationRemapsThePositionsAffinely) {
+  // With every force zeroed and the particles at rest, only the fix moves them: each keeps
+  // its fraction of L_y (to round-off, 1e-12) while L_y changes, and no velocity appears
+  // (the dilation is no flow: a flow made the drag and lubrication answer each change of
+  // eps at once, and the controller read its own action; docs/control.md).
+  for (const double target : {1e3, 1e-3}) {
+    Lmp l;
+    start_scene(l);
+    l.cmds({"velocity all set 0 0 0", "fix zero all setforce 0 0 0"});
+    auto* d = l.lmp->domain;
+    std::map<int, double> fraction;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      fraction[l.lmp->atom->tag[i]] = (l.lmp->atom->x[i][1] - d->boxlo[1]) / d->yprd;
+    const double ly0 = d->yprd;
+    l.cmd("fix 2 all rheo/control every 10 stress_compute str rate 0.5 pressure " +
+          std::to_string(target) + " 0.01 0.5 0.7");
+    l.cmd("run 200");
+    ASSERT_NE(d->yprd, ly0);
+    double worst = 0, speed = 0;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++) {
+      const double f = (l.lmp->atom->x[i][1] - d->boxlo[1]) / d->yprd;
+      double expected = fraction[l.lmp->atom->tag[i]];
+      expected -= std::floor(expected);  // an atom may have been wrapped through y
+      worst = std::max(worst, std::abs(f - expected));
+      speed = std::max(speed, std::abs(l.lmp->atom->v[i][1]));
+    }
+    EXPECT_LT(worst, 1e-12) << "target " << target;
+    EXPECT_EQ(speed, 0.0);
   }
 }
 
