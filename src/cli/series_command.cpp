@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analysis_record.h"
 #include "analysis/gnuplot_figure.h"
 #include "analysis/plots.h"
 #include "analysis/rheology_quantities.h"
@@ -93,10 +94,21 @@ int series_command(const SeriesArgs& args) {
     throw std::runtime_error("run " + std::to_string(id) + " of point " + hash +
                              " has no stored samples");
   }
-  const auto run = analysis::analyse_run(series, shear_rate, eta_f);
+  // What the rheometer held, as stored with the analysis (rate control if not recorded).
+  analysis::RunControl control;
+  control.shear_rate = shear_rate;
+  control.volume_fraction = phi;
+  if (stored && !stored->analysis_json.empty())
+    control = analysis::run_rheology_from_json(stored->analysis_json, shear_rate, eta_f).control;
+  const auto run = analysis::analyse_run(series, control, eta_f);
   const auto& ss = run.steady_state;
-  const auto strain = analysis::sample_strains(series, shear_rate);
-  const auto eta_r = analysis::reduced_viscosity_series(series, shear_rate, eta_f);
+  // Under fix rheo/control each sample has its own strain and rate.
+  std::vector<double> strain, eta_r;
+  for (const StressSample& s : series.samples) {
+    strain.push_back(rheo::sample_strain(s, shear_rate));
+    eta_r.push_back(-s.pressure[3] /
+                    (eta_f * (std::isfinite(s.shear_rate) ? s.shear_rate : shear_rate)));
+  }
 
   fmt::print("point {} (campaign {}), phi = {:.4g}, run {}: {} samples, strain {:.4g} to {:.4g}\n",
              hash, point.campaigns, phi, id, strain.size(), strain.front(), strain.back());

@@ -40,12 +40,12 @@ std::vector<StoredPoint> points_by_hash_prefix(const ResultsStore& store,
 std::optional<StoredRunAverages> stored_run_averages(const ResultsStore& store,
                                                      std::int64_t run_id) {
   const auto result = store.query(
-      "SELECT quality_flags, eta_r, eta_r_err FROM point_results WHERE run_id = " +
+      "SELECT quality_flags, eta_r, eta_r_err, analysis_json FROM point_results WHERE run_id = " +
       std::to_string(run_id));
   if (result.rows.empty()) return std::nullopt;
   const auto& row = result.rows.front();
   return StoredRunAverages{text_value(row[0]).value_or(""), number_value(row[1]),
-                           number_value(row[2])};
+                           number_value(row[2]), text_value(row[3]).value_or("")};
 }
 
 }  // namespace rheo

@@ -30,6 +30,7 @@ struct StoredRunAverages {
   std::string quality_flags;  // comma-separated, empty = none (or NULL)
   double eta_r = 0;           // NaN when NULL
   double eta_r_err = 0;       // NaN when NULL
+  std::string analysis_json;  // empty when NULL
 };
 std::optional<StoredRunAverages> stored_run_averages(const ResultsStore& store,
                                                      std::int64_t run_id);
