@@ -29,8 +29,9 @@ std::string control_failure_reason(ControlStatus status, double shear_rate,
                                    double volume_fraction) {
   switch (status) {
     case ControlStatus::rate_cap:
-      return fmt::format("target stress unreachable: the shear rate sat at the controller's "
-                         "cap {:.4g} (10 sigma/eta_f, pair eta_r = 0.1) without reaching it",
+      return fmt::format("target stress unreachable: the shear rate reached the controller's "
+                         "cap {:.4g} (10 sigma/eta_f: the pair stress needs eta_r < 0.1) and "
+                         "stayed there",
                          shear_rate);
     case ControlStatus::phi_bound:
       return fmt::format("target pressure unreachable: holding it needs a volume fraction "

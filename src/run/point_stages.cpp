@@ -105,8 +105,13 @@ nlohmann::json finite_or_null(double x) {
 // control.json, and the worker's exit status when the controller ended the run: 0 for an
 // arrested flow (a result, flagged), kWorkerControlFailed for a target it cannot hold.
 std::optional<int> record_control(LammpsInstance& lmp, const DimensionlessPoint& point,
-                                  int rank) {
-  const ControlState c = control_state(lmp);
+                                  const LammpsSettings& s, int rank) {
+  ControlState c = control_state(lmp);
+  // A run that reached its strain with the rate at the cap did not reach its stress either:
+  // the fix's 10 time constants at the cap (its own status 2) can be 100 strains there.
+  if (point.control == ControlMode::stress && c.status == ControlStatus::running &&
+      c.shear_rate >= s.max_shear_rate * (1 - 1e-9))
+    c.status = ControlStatus::rate_cap;
   const std::string failure =
       control_failure_reason(c.status, c.shear_rate, c.volume_fraction);
   if (rank == 0) {
@@ -170,7 +175,7 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
   if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
   const bool controlled = point.control != ControlMode::rate;
   if (controlled) {
-    if (const auto exit = record_control(lmp, point, rank)) return *exit;
+    if (const auto exit = record_control(lmp, point, s, rank)) return *exit;
   }
   if (!(point.target_error > 0)) return 0;
   const bool resumed = std::strcmp(input, kResumeInputFile) == 0;
@@ -230,7 +235,7 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     lmp.command(fmt::format("run {} post no", steps));
     if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
     if (controlled) {
-      if (const auto exit = record_control(lmp, point, rank)) return *exit;
+      if (const auto exit = record_control(lmp, point, s, rank)) return *exit;
     }
     ++chunks;
   }
