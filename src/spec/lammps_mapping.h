@@ -50,9 +50,10 @@ inline constexpr double kArrestRateOverScale = 1e-4;
 // at most kMaxDilationPerStrain per unit strain, the box never denser than
 // kMaxControlledPhi (no flowing state is denser than random close packing). The
 // packing's stiffness K = -d ln P_yy / d ln L_y (up to k_n / (P a) with contacts) needs
-// K dt_c / T << 1, and its response once it flows, K ~ 2 phi/(phi_m - phi), settles phi
-// within a few strains at 40 (docs/control.md).
-inline constexpr double kPressureControlStrain = 40.0;
+// K dt_c / T << 1; once it flows, K ~ 2 phi/(phi_m - phi) ~ 5-50 relaxes phi over
+// 5/K strains, short enough for phi's autocorrelation to be resolved in a 20-strain run
+// (at 40 it was 7 strains at J = 0.1, and phi's error came out 4x too small).
+inline constexpr double kPressureControlStrain = 5.0;
 inline constexpr double kMaxDilationPerStrain = 0.1;
 inline constexpr double kMaxControlledPhi = 0.70;
 // Steps between two controller updates (and stress evaluations).

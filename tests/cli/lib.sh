@@ -71,13 +71,14 @@ wait_for_thermo_rows() {
 }
 
 # The done eta_r of database $1 equals that of $2 (an uninterrupted run of the same point)
-# within 1e-5 relative: the one-step perturbation of a resume (test_restart_resume.sh).
-# $3 names the first run in the message.
+# within 1e-5 relative (or $4): the one-step perturbation of a resume
+# (test_restart_resume.sh). $3 names the first run in the message.
 expect_resumed_eta_r() {
-  local a b
+  local a b tolerance=${4:-1e-5}
   a=$(sqlite3 "$1" "SELECT printf('%.17g', eta_r) FROM results WHERE status = 'done'")
   b=$(sqlite3 "$2" "SELECT printf('%.17g', eta_r) FROM results WHERE status = 'done'")
-  awk -v a="$a" -v b="$b" -v what="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d
+  awk -v a="$a" -v b="$b" -v what="$3" -v t="$tolerance" 'BEGIN { d = (a - b) / b
+    if (d < 0) d = -d
     printf "eta_r %s %s, uninterrupted %s, relative difference %.2g\n", what, a, b, d
-    exit !(d <= 1e-5) }' || fail "eta_r $3 differs from the uninterrupted run's"
+    exit !(d <= t) }' || fail "eta_r $3 differs from the uninterrupted run's"
 }

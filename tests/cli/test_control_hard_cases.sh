@@ -25,7 +25,7 @@ cat > "$WORK/yield.json" <<'JSON'
   "stress_stokes_number": 0.05}}
 JSON
 cat > "$WORK/dilute.json" <<'JSON'
-{"name": "dilute", "base": {"a_over_L": 0.04, "mu": 0.1, "phi": 0.02, "strain": 5,
+{"name": "dilute", "base": {"a_over_L": 0.04, "mu": 0.1, "phi": 0.02, "strain": 50,
   "seed": 4242, "control": "stress", "stress_stiffness_number": 1e-3,
   "stress_stokes_number": 0.05}}
 JSON
@@ -59,7 +59,8 @@ grep -q arrested <<<"$flags" || fail "no arrested flag: $flags"
   fail "control status not stored as arrested"
 echo "ok: a stress below the yield stress arrests ($flags)"
 
-# Unreachable: the dilute suspension's pair eta_r is below 0.1, the rate hits its cap.
+# Unreachable: the dilute suspension's pair eta_r (~2.5 phi = 0.05) is below 0.1: the rate
+# climbs to its cap over ~9 strains (5 % per update at most) and ends the run there.
 [ "$(sqlite3 "$WORK/dilute.db" "SELECT status FROM results")" = failed ] ||
   { cat "$WORK/dilute.out"; fail "the unreachable stress should fail"; }
 reason=$(sqlite3 "$WORK/dilute.db" "SELECT error FROM results")
