@@ -24,36 +24,18 @@
 #include "lammps.h"
 #include "lammps/control_law.h"
 #include "lammps/register_styles.h"
+#include "lammps_test_instance.h"
 #include "modify.h"
 #include "update.h"
 
 namespace {
 using LAMMPS_NS::LAMMPS;
 constexpr double kPi = 3.14159265358979323846;
+using rheo::test::Lmp;
+using rheo::test::run_lmp;
 
-struct Lmp {
-  LAMMPS* lmp;
-  Lmp() {
-    const char* args[] = {"test", "-log", "none", "-screen", "none", "-nocite"};
-    lmp = new LAMMPS(6, const_cast<char**>(args), MPI_COMM_WORLD);
-    rheo::register_styles(lmp);
-  }
-  ~Lmp() { delete lmp; }
-  void cmd(const std::string& line) { lmp->input->one(line.c_str()); }
-  void cmds(const std::vector<std::string>& lines) {
-    for (const auto& l : lines) cmd(l);
-  }
-  LAMMPS_NS::Fix* fix(const std::string& id) {
-    return lmp->modify->fix[lmp->modify->find_fix(id)];
-  }
-  LAMMPS_NS::Compute* compute(const std::string& id) {
-    return lmp->modify->compute[lmp->modify->find_compute(id)];
-  }
-};
 
-std::string temp_path(const std::string& name) {
-  return "/tmp/rheo_test_control_" + std::to_string(getpid()) + "_" + name;
-}
+std::string temp_path(const std::string& name) { return rheo::test::temp_path("control", name); }
 
 // A relaxed bidisperse packing (radii 1.4 and 1, 50 + 50, phi = 0.45) in a box already
 // tilted to xy = 0.457 L_x, so that shearing at 0.5 for 0.2 time units flips the tilt.
@@ -377,26 +359,6 @@ TEST(FixRheoControl, CompressionPastPhiMaxEndsWithStatus3) {
 
 // ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
 
-std::string binary() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  std::string self(buf, n > 0 ? n : 0);
-  return self.substr(0, self.rfind('/')) + "/rheo-campaign";
-}
-
-// Runs `rheo-campaign lmp` on the input; returns the exit status, output in *text.
-int run_lmp(const std::string& input, std::string* text) {
-  const std::string in = temp_path("refusal.in");
-  std::ofstream(in) << input;
-  const std::string command = binary() + " lmp -in " + in + " -log none -nocite 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[512];
-  text->clear();
-  while (fgets(buf, sizeof(buf), pipe)) *text += buf;
-  const int status = pclose(pipe);
-  std::remove(in.c_str());
-  return status;
-}
 
 std::string scene(const std::string& region, const std::string& fix_args) {
   return "atom_style sphere\ncomm_modify vel yes\nboundary p p p\n" + region +

@@ -30,6 +30,7 @@
 #include "lammps.h"
 #include "lammps/pair_granular_clm.h"
 #include "lammps/register_styles.h"
+#include "lammps_test_instance.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "pair.h"
@@ -37,22 +38,8 @@
 
 namespace {
 using LAMMPS_NS::LAMMPS;
-
-struct Lmp {
-  LAMMPS* lmp;
-  Lmp() {
-    // RHEO_TEST_SCREEN=1 shows LAMMPS's output (its errors end the process silently)
-    const char* screen = std::getenv("RHEO_TEST_SCREEN") ? "/dev/stderr" : "none";
-    const char* args[] = {"test", "-log", "none", "-screen", screen, "-nocite"};
-    lmp = new LAMMPS(6, const_cast<char**>(args), MPI_COMM_WORLD);
-    rheo::register_styles(lmp);
-  }
-  ~Lmp() { delete lmp; }
-  void cmd(const std::string& line) { lmp->input->one(line.c_str()); }
-  void cmds(const std::vector<std::string>& lines) {
-    for (const auto& l : lines) cmd(l);
-  }
-};
+using rheo::test::Lmp;
+using rheo::test::run_lmp;
 
 using Loads = std::map<int, std::array<double, 6>>;    // atom id -> force, torque
 using Springs = std::map<std::pair<int, int>, std::array<double, 3>>;    // (id i, id j) -> xi
@@ -467,26 +454,6 @@ TEST(PairGranularClmTwoSpheres, SpringIsResetWhenTheLoadFallsBelow) {
 
 // ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
 
-std::string binary() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  std::string self(buf, n > 0 ? n : 0);
-  return self.substr(0, self.rfind('/')) + "/rheo-campaign";
-}
-
-// Runs `rheo-campaign lmp` on the input; returns the exit status, output in *text.
-int run_lmp(const std::string& input, std::string* text) {
-  const std::string in = "/tmp/rheo_test_clm_" + std::to_string(getpid()) + ".in";
-  std::ofstream(in) << input;
-  const std::string command = binary() + " lmp -in " + in + " -log none -nocite 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[512];
-  text->clear();
-  while (fgets(buf, sizeof(buf), pipe)) *text += buf;
-  const int status = pclose(pipe);
-  std::remove(in.c_str());
-  return status;
-}
 
 // Two touching spheres of two types, the given pair_coeff lines, one step.
 std::string scene(const std::string& coeff_lines,

@@ -20,26 +20,16 @@
 #include "input.h"
 #include "lammps.h"
 #include "lammps/register_styles.h"
+#include "lammps_test_instance.h"
 #include "modify.h"
 #include "neighbor.h"
 
 namespace {
 using LAMMPS_NS::LAMMPS;
 constexpr double kPi = 3.14159265358979323846;
+using rheo::test::Lmp;
+using rheo::test::run_lmp;
 
-struct Lmp {
-  LAMMPS* lmp;
-  Lmp() {
-    const char* args[] = {"test", "-log", "none", "-screen", "none", "-nocite"};
-    lmp = new LAMMPS(6, const_cast<char**>(args), MPI_COMM_WORLD);
-    rheo::register_styles(lmp);
-  }
-  ~Lmp() { delete lmp; }
-  void cmd(const std::string& line) { lmp->input->one(line.c_str()); }
-  void cmds(const std::vector<std::string>& lines) {
-    for (const auto& l : lines) cmd(l);
-  }
-};
 
 // Per-atom force and torque by atom id.
 using Loads = std::map<int, std::array<double, 6>>;
@@ -459,27 +449,6 @@ TEST(PairLubricateBmpoly, EqualRadiiAgreeWithUpstreamLubricate) {
 
 // ---- refusals: a LAMMPS error ends the process, so they run as subprocesses ----------
 
-std::string binary() {
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  std::string self(buf, n > 0 ? n : 0);
-  return self.substr(0, self.rfind('/')) + "/rheo-campaign";
-}
-
-// Runs `rheo-campaign lmp` on the input; returns the exit status, output in *text.
-int run_lmp(const std::string& input, std::string* text) {
-  const std::string dir = "/tmp/rheo_test_bmpoly_" + std::to_string(getpid());
-  const std::string in = dir + ".in";
-  std::ofstream(in) << input;
-  const std::string command = binary() + " lmp -in " + in + " -log none -nocite 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[512];
-  text->clear();
-  while (fgets(buf, sizeof(buf), pipe)) *text += buf;
-  const int status = pclose(pipe);
-  std::remove(in.c_str());
-  return status;
-}
 
 std::string scene(const std::string& comm, const std::string& pair_args,
                   const std::string& deform) {
