@@ -24,6 +24,31 @@ constexpr const char* kGrey = "#555555";
 constexpr const char* kUncertainTitle = "error uncertain (inflated s.e.)";
 bool uncertain(const FlowCurveRow& r) { return r.flags.count(QualityFlag::kErrorUncertain) > 0; }
 
+// The "plot ..." clauses of a fitted figure's points: those the fit used, those it kept
+// with an inflated error (error_uncertain) and those it left out, each set drawn only when
+// it has points; `columns` is the using/with part ("using 1:2:3 with yerrorbars").
+std::string point_set_clauses(GnuplotFigure& fig, const std::string& used,
+                              const std::string& uncertain_points, const std::string& left,
+                              const char* columns) {
+  std::string plot;
+  const auto add = [&plot](const std::string& clause) {
+    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
+  };
+  if (!used.empty())
+    add(fig.data("points.dat", used) +
+        fmt::format(" {} pt 7 ps 1.5 lw 1.5 lc rgb '{}' title 'simulation (mean ± s.e.)'",
+                    columns, kBlue));
+  if (!uncertain_points.empty())
+    add(fig.data("uncertain.dat", uncertain_points) +
+        fmt::format(" {} pt 4 ps 1.5 lw 1.5 lc rgb '{}' title '{}'", columns, kBlue,
+                    kUncertainTitle));
+  if (!left.empty())
+    add(fig.data("left_out.dat", left) +
+        fmt::format(" {} pt 6 ps 1.5 lw 1.5 lc rgb '{}' title 'left out of the fit'", columns,
+                    kGrey));
+  return plot;
+}
+
 // Shared look: thick border, outward-free ticks, readable key.
 std::string common_style(const PlotOptions& options) {
   std::string s =
@@ -91,22 +116,12 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
   const double x_min = phi_lo - x_pad, x_max = phi_hi + x_pad;
 
   GnuplotFigure fig(output, options.sources_dir);
-  std::string plot;
+  std::string plot =
+      point_set_clauses(fig, used_data, uncertain_data, left_data,
+                        "using 1:2:3 with yerrorbars");
   const auto add = [&plot](const std::string& clause) {
     plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
   };
-  if (!used_data.empty())
-    add(fig.data("points.dat", used_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'simulation (mean ± s.e.)'", kBlue));
-  if (!uncertain_data.empty())
-    add(fig.data("uncertain.dat", uncertain_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title '{}'", kBlue, kUncertainTitle));
-  if (!left_data.empty())
-    add(fig.data("left_out.dat", left_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'left out of the fit'", kGrey));
   std::string extra;
   if (with_fit) {
     // Points crowd towards phi_J, where the curve turns up: space them in log(phi_J - phi).
@@ -165,22 +180,12 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
   const double x_min = j_lo / 2.5, x_max = j_hi * 2.5;
 
   GnuplotFigure fig(output, options.sources_dir);
-  std::string plot;
+  std::string plot =
+      point_set_clauses(fig, used_data, uncertain_data, left_data,
+                        "using 1:2:3:4 with xyerrorbars");
   const auto add = [&plot](const std::string& clause) {
     plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
   };
-  if (!used_data.empty())
-    add(fig.data("points.dat", used_data) +
-        fmt::format(" using 1:2:3:4 with xyerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'simulation (mean ± s.e.)'", kBlue));
-  if (!uncertain_data.empty())
-    add(fig.data("uncertain.dat", uncertain_data) +
-        fmt::format(" using 1:2:3:4 with xyerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title '{}'", kBlue, kUncertainTitle));
-  if (!left_data.empty())
-    add(fig.data("left_out.dat", left_data) +
-        fmt::format(" using 1:2:3:4 with xyerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'left out of the fit'", kGrey));
   std::string label;
   if (fit && fit->friction.converged) {
     const FitResult& f = fit->friction;
@@ -239,22 +244,12 @@ void plot_volume_fraction_law(const std::vector<FlowCurveRow>& rows, const FitRe
   const double x_min = j_lo / 2.5, x_max = j_hi * 2.5;
 
   GnuplotFigure fig(output, options.sources_dir);
-  std::string plot;
+  std::string plot =
+      point_set_clauses(fig, used_data, uncertain_data, left_data,
+                        "using 1:2:3 with yerrorbars");
   const auto add = [&plot](const std::string& clause) {
     plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
   };
-  if (!used_data.empty())
-    add(fig.data("points.dat", used_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 7 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'simulation (mean ± s.e.)'", kBlue));
-  if (!uncertain_data.empty())
-    add(fig.data("uncertain.dat", uncertain_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 4 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title '{}'", kBlue, kUncertainTitle));
-  if (!left_data.empty())
-    add(fig.data("left_out.dat", left_data) +
-        fmt::format(" using 1:2:3 with yerrorbars pt 6 ps 1.5 lw 1.5 lc rgb '{}' "
-                    "title 'left out of the fit'", kGrey));
   if (fit && fit->converged) {
     std::string curve;
     for (int k = 0; k <= 300; ++k) {
