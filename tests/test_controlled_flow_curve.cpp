@@ -284,6 +284,9 @@ TEST_F(ControlledFlowCurve, TheCommandDispatchesOnTheMode) {
   EXPECT_GT(fs::file_size(tmp / "b.png"), 0u);
   EXPECT_GT(fs::file_size(tmp / "b_mu_J.png"), 0u);
   EXPECT_NE(read(text).find("fitted phi_m = "), std::string::npos) << read(text);
+  // boyer-mu's phi_m is named after the fit it came from: phi(J), not boyer-phi.
+  EXPECT_NE(read(text).find("(fixed from boyer-phi-of-J, error propagated)"),
+            std::string::npos) << read(text);
   ASSERT_EQ(run_command(fmt::format("--db '{}' --campaign stress --plot '{}'", db,
                                     tmp.file("s.png")), text), 0) << read(text + ".err");
   EXPECT_GT(fs::file_size(tmp / "s.png"), 0u);

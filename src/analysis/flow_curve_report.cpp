@@ -162,10 +162,15 @@ std::string fit_report(const FlowCurveFit& fit, const std::vector<FlowCurvePoint
                        r.used.size(), points.size());
     std::size_t width = 0;
     for (const auto& n : r.parameter_names) width = std::max(width, n.size());
+    // phi_m of boyer-mu comes from the phi fit of the same run: phi(J) on imposed pressure.
+    const bool pressure = !points.empty() && points.front().row.control == ControlMode::pressure;
+    const std::string fixed_note = fmt::format(
+        "  (fixed from {}, error propagated)",
+        to_string(pressure ? FitModel::kBoyerPhiOfJ : FitModel::kBoyerVolumeFraction));
     for (std::size_t k = 0; k < r.parameter_names.size(); ++k) {
       out += fmt::format("  {:<{}} = {}{}\n", r.parameter_names[k], width,
                          format_with_error(r.values[k], r.std_errors[k]),
-                         r.fixed[k] ? "  (fixed from boyer-phi, error propagated)" : "");
+                         r.fixed[k] ? fixed_note : "");
     }
     if (r.dof > 0) {
       out += fmt::format("  chi2/dof = {:.3g} (chi2 = {:.3g}, dof = {}); errors scaled by {:.3g}\n",
