@@ -22,6 +22,7 @@
 #include "analysis/stiffness_numbers.h"
 #include "analysis/viscosity_fits.h"
 #include "store/flow_curve_selection.h"
+#include "store/query_result.h"
 #include "store/results_store.h"
 
 namespace rheo {
@@ -263,6 +264,12 @@ TEST_F(ControlledFlowCurve, TheCommandDispatchesOnTheMode) {
   EXPECT_EQ(j["fits"][1]["model"], "boyer-mu");
   EXPECT_DOUBLE_EQ(j["rows"][0]["target"].get<double>(), 1e-4);
   EXPECT_TRUE(j["rows"][0].contains("mu_yy"));
+  // The recorded fits say which normal stress J and mu rest on.
+  const auto recorded = ResultsStore::open_read_only(db).query(
+      "SELECT json_extract(parameters_json, '$.normal_stress') FROM fits "
+      "WHERE model IN ('boyer-phi-of-J', 'boyer-mu') ORDER BY id DESC LIMIT 2");
+  ASSERT_EQ(recorded.rows.size(), 2u);
+  for (const auto& row : recorded.rows) EXPECT_EQ(text_value(row[0]).value_or(""), "yy");
 
   ASSERT_EQ(run_command(fmt::format("--db '{}' --campaign stress --json", db), out), 0)
       << read(out + ".err");

@@ -111,7 +111,14 @@ FitRecord fit_record(const FlowCurveFit& fit, const std::vector<FlowCurvePoint>&
   FitRecord record;
   record.campaign = args.campaign;
   record.model = analysis::to_string(r.model);
-  record.parameters_json = analysis::fit_parameters_json(r).dump();
+  nlohmann::json parameters = analysis::fit_parameters_json(r);
+  // Boyer's J and mu rest on a normal stress: which one is part of the fit's identity.
+  if (r.model != analysis::FitModel::kMaronPierce && r.model != analysis::FitModel::kFreeExponent) {
+    const ControlMode mode = points.empty() ? ControlMode::rate : points.front().row.control;
+    parameters["normal_stress"] =
+        normal_stress(args, mode) == analysis::NormalStress::kYY ? "yy" : "mean";
+  }
+  record.parameters_json = parameters.dump();
   if (std::isfinite(r.chi2)) record.chi2 = r.chi2;
   record.dof = r.dof;
   if (std::isfinite(r.chi2_per_dof)) record.chi2_per_dof = r.chi2_per_dof;
