@@ -24,6 +24,11 @@ constexpr const char* kGrey = "#555555";
 constexpr const char* kUncertainTitle = "error uncertain (inflated s.e.)";
 bool uncertain(const FlowCurveRow& r) { return r.flags.count(QualityFlag::kErrorUncertain) > 0; }
 
+// Appends one clause to a gnuplot "plot" command, starting it if empty.
+void add_clause(std::string& plot, const std::string& clause) {
+  plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
+}
+
 // The "plot ..." clauses of a fitted figure's points: those the fit used, those it kept
 // with an inflated error (error_uncertain) and those it left out, each set drawn only when
 // it has points; `columns` is the using/with part ("using 1:2:3 with yerrorbars").
@@ -31,9 +36,7 @@ std::string point_set_clauses(GnuplotFigure& fig, const std::string& used,
                               const std::string& uncertain_points, const std::string& left,
                               const char* columns) {
   std::string plot;
-  const auto add = [&plot](const std::string& clause) {
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
-  };
+  const auto add = [&plot](const std::string& clause) { add_clause(plot, clause); };
   if (!used.empty())
     add(fig.data("points.dat", used) +
         fmt::format(" {} pt 7 ps 1.5 lw 1.5 lc rgb '{}' title 'simulation (mean ± s.e.)'",
@@ -119,9 +122,7 @@ void plot_viscosity_curve(const std::vector<FlowCurveRow>& rows, const FitResult
   std::string plot =
       point_set_clauses(fig, used_data, uncertain_data, left_data,
                         "using 1:2:3 with yerrorbars");
-  const auto add = [&plot](const std::string& clause) {
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
-  };
+  const auto add = [&plot](const std::string& clause) { add_clause(plot, clause); };
   std::string extra;
   if (with_fit) {
     // Points crowd towards phi_J, where the curve turns up: space them in log(phi_J - phi).
@@ -183,9 +184,7 @@ void plot_friction_law(const std::vector<FlowCurveRow>& rows, const BoyerFit* fi
   std::string plot =
       point_set_clauses(fig, used_data, uncertain_data, left_data,
                         "using 1:2:3:4 with xyerrorbars");
-  const auto add = [&plot](const std::string& clause) {
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
-  };
+  const auto add = [&plot](const std::string& clause) { add_clause(plot, clause); };
   std::string label;
   if (fit && fit->friction.converged) {
     const FitResult& f = fit->friction;
@@ -247,9 +246,7 @@ void plot_volume_fraction_law(const std::vector<FlowCurveRow>& rows, const FitRe
   std::string plot =
       point_set_clauses(fig, used_data, uncertain_data, left_data,
                         "using 1:2:3 with yerrorbars");
-  const auto add = [&plot](const std::string& clause) {
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + clause;
-  };
+  const auto add = [&plot](const std::string& clause) { add_clause(plot, clause); };
   if (fit && fit->converged) {
     std::string curve;
     for (int k = 0; k <= 300; ++k) {
@@ -300,12 +297,13 @@ void plot_stress_flow_curve(const std::vector<FlowCurveRow>& rows, StressCurveAx
   GnuplotFigure fig(output, options.sources_dir);
   std::string plot;
   for (std::size_t k = 0; k < series.size(); ++k) {
-    plot += (plot.empty() ? "plot " : ", \\\n     ") +
-            fig.data(fmt::format("phi{}.dat", k), series[k].second) +
-            fmt::format(" using 1:2:3:4 with xyerrorbars pt {} ps 1.5 lw 1.5 lc rgb '{}' "
-                        "title '{{/:Italic φ}} = {:.4g}', \\\n     '' using 1:2 with lines "
-                        "lw 1 dt 3 lc rgb '{}' notitle",
-                        kPoints[k % 6], kColours[k % 6], series[k].first, kColours[k % 6]);
+    add_clause(plot,
+               fig.data(fmt::format("phi{}.dat", k), series[k].second) +
+                   fmt::format(" using 1:2:3:4 with xyerrorbars pt {} ps 1.5 lw 1.5 lc rgb '{}' "
+                               "title '{{/:Italic φ}} = {:.4g}', \\\n     '' using 1:2 with "
+                               "lines lw 1 dt 3 lc rgb '{}' notitle",
+                               kPoints[k % 6], kColours[k % 6], series[k].first,
+                               kColours[k % 6]));
   }
   std::string body = common_style(options);
   if (axis == StressCurveAxis::kStress) {

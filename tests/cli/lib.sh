@@ -70,6 +70,23 @@ wait_for_thermo_rows() {
   fail "the shear run did not reach $want thermo rows: $(cat ${3:-/dev/null} 2>/dev/null)"
 }
 
+# Waits (up to 90 s) until the first point folder under $2 holds two restart files, then
+# kills process $1 without warning and waits for it; sets dir to that point folder.
+kill_after_two_restart_files() {
+  local pid=$1 runs=$2
+  dir=
+  for _ in $(seq 1 900); do
+    dir=$(ls -d "$runs"/*/ 2>/dev/null | head -n1 || true)
+    [ -n "$dir" ] && [ "$(ls "$dir" | grep -c '^restart\.[0-9]' || true)" -ge 2 ] && break
+    sleep 0.1
+  done
+  [ "$(ls "$dir" | grep -c '^restart\.[0-9]')" -ge 2 ] || fail "no restart files: $(ls "$dir")"
+  sleep 0.3
+  kill -9 "$pid"
+  wait "$pid" 2>/dev/null || true
+  sleep 0.5
+}
+
 # The done eta_r of database $1 equals that of $2 (an uninterrupted run of the same point)
 # within 1e-5 relative (or $4): the one-step perturbation of a resume
 # (test_restart_resume.sh). $3 names the first run in the message.

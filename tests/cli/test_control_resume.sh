@@ -15,18 +15,7 @@ cat > "$WORK/spec.json" <<'JSON'
 JSON
 run=("$BIN" run "$WORK/spec.json" --db "$db" --restart-every 0.1)
 "${run[@]}" > "$WORK/first.out" 2>&1 &
-pid=$!
-dir=
-for _ in $(seq 1 900); do
-  dir=$(ls -d "$WORK/main.runs"/*/ 2>/dev/null | head -n1 || true)
-  [ -n "$dir" ] && [ "$(ls "$dir" | grep -c '^restart\.[0-9]' || true)" -ge 2 ] && break
-  sleep 0.1
-done
-[ "$(ls "$dir" | grep -c '^restart\.[0-9]')" -ge 2 ] || fail "no restart files: $(ls "$dir")"
-sleep 0.3
-kill -9 "$pid"
-wait "$pid" 2>/dev/null || true
-sleep 0.5
+kill_after_two_restart_files $! "$WORK/main.runs"
 "${run[@]}" > "$WORK/second.out" 2>&1 || fail "second run: $(cat "$WORK/second.out")"
 grep -q "resuming from the restart file of step" "$WORK/second.out" ||
   fail "did not resume: $(cat "$WORK/second.out")"

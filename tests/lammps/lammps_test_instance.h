@@ -45,6 +45,26 @@ struct Lmp {
   }
 };
 
+// Commands that place n + n bidisperse spheres (radii 1.4 and 1, density 1: LAMMPS types 1
+// and 2, seeds 123456 and 123457) at random in a periodic box of side `side` tilted by `xy`,
+// and relax them with pair granular and the creation's drag (in.create, shortened) for
+// `steps` steps of 0.001.
+inline std::vector<std::string> random_packing_commands(double side, double xy, int n,
+                                                        int steps) {
+  const std::string l = std::to_string(side);
+  return {"atom_style sphere", "comm_modify mode single vel yes", "boundary p p p",
+          "region reg prism 0 " + l + " 0 " + l + " 0 " + l + " " + std::to_string(xy) +
+              " 0 0 units box",
+          "create_box 2 reg",
+          "create_atoms 1 random " + std::to_string(n) + " 123456 NULL",
+          "create_atoms 2 random " + std::to_string(n) + " 123457 NULL",
+          "set type 1 diameter 2.8", "set type 2 diameter 2", "set type 1 density 1",
+          "set type 2 density 1", "pair_style granular",
+          "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
+          "timestep 0.001", "fix 1 all nve/sphere", "fix 2 all viscous 1.88496 scale 1 1.4",
+          "run " + std::to_string(steps)};
+}
+
 // A file name under /tmp unique to this test process: "<tag>_<pid>_<name>".
 inline std::string temp_path(const std::string& tag, const std::string& name) {
   return "/tmp/rheo_test_" + tag + "_" + std::to_string(getpid()) + "_" + name;

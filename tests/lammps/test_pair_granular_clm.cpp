@@ -123,14 +123,8 @@ const std::string& packing_file() {
   if (!path.empty()) return path;
   path = "/tmp/rheo_test_clm_packing_" + std::to_string(getpid()) + ".data";
   Lmp l;
-  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "boundary p p p",
-          "region reg prism 0 14.18 0 14.18 0 14.18 0 0 0 units box", "create_box 2 reg",
-          "create_atoms 1 random 100 123456 NULL", "create_atoms 2 random 100 123457 NULL",
-          "set type 1 diameter 2.8", "set type 2 diameter 2", "set type 1 density 1",
-          "set type 2 density 1", "pair_style granular",
-          "pair_coeff * * hooke 10000 0 tangential linear_history 7000 0 0.1",
-          "timestep 0.001", "fix 1 all nve/sphere", "fix 2 all viscous 1.88496 scale 1 1.4",
-          "run 2000", "set type 1 diameter 2.884", "set type 2 diameter 2.06",
+  l.cmds(rheo::test::random_packing_commands(14.18, 0, 100, 2000));
+  l.cmds({"set type 1 diameter 2.884", "set type 2 diameter 2.06",
           "set type 1 density 1", "set type 2 density 1", "write_data " + path});
   return path;
 }
