@@ -224,8 +224,10 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     if (const int signal = any_rank_stop_signal(comm)) return interrupted(lmp, rank, signal);
     // Under imposed stress, at the rate the controller holds now.
     double rate = s.shear_rate;
-    if (point.control == ControlMode::stress && control_state(lmp).shear_rate > 0)
-      rate = control_state(lmp).shear_rate;
+    if (point.control == ControlMode::stress) {
+      const double held = control_state(lmp).shear_rate;
+      if (held > 0) rate = held;
+    }
     const long long steps = std::llround(
         std::clamp(next_strain / (rate * s.timestep), 1.0, 2147483647.0));
     // `pre yes` (the default): fix deform derives its tilt schedule and box rate at setup

@@ -73,58 +73,6 @@ struct PointProblem {
   std::optional<std::string> value;  // the value to quote, when not the key's own
 };
 
-// The target keys of each control mode: a point sets exactly those of its own mode.
-struct ControlKey {
-  const char* key;
-  bool rate, stress, pressure;  // used by that mode
-};
-constexpr ControlKey kControlKeys[] = {
-    {"stiffness_number", true, false, true},
-    {"stokes_number", true, false, true},
-    {"viscous_number", false, false, true},
-    {"stress_stiffness_number", false, true, false},
-    {"stress_stokes_number", false, true, false},
-};
-
-double control_value(const DimensionlessPoint& p, const std::string& key) {
-  if (key == "stiffness_number") return p.stiffness_number;
-  if (key == "stokes_number") return p.stokes_number;
-  if (key == "viscous_number") return p.viscous_number;
-  if (key == "stress_stiffness_number") return p.stress_stiffness_number;
-  return p.stress_stokes_number;
-}
-
-bool used_by(const ControlKey& k, ControlMode mode) {
-  return mode == ControlMode::rate ? k.rate : mode == ControlMode::stress ? k.stress : k.pressure;
-}
-
-// A missing target of the point's mode, or a target of another mode (its ranges exclude
-// 0, so 0 is "not given").
-void check_control_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
-                        const std::vector<std::size_t>& index) {
-  const char* mode = to_string(point.control);
-  for (const ControlKey& k : kControlKeys) {
-    const double value = control_value(point, k.key);
-    const std::string field = source_field(spec, index, k.key);
-    if (used_by(k, point.control) && value == 0) {
-      const std::string where =
-          point.control == ControlMode::rate ? "" : fmt::format(" with control \"{}\"", mode);
-      throw InputError(field, "(missing)",
-                       fmt::format("required key '{}' is missing{}; set it in base or sweep",
-                                   k.key, where));
-    }
-    if (!used_by(k, point.control) && value != 0) {
-      std::string modes;
-      for (ControlMode m : {ControlMode::rate, ControlMode::stress, ControlMode::pressure})
-        if (used_by(k, m)) modes += (modes.empty() ? "\"" : "\" or \"") + std::string(to_string(m));
-      throw InputError(field, fmt::format("{}", value),
-                       fmt::format("is a target of control {}\", not of this point's control "
-                                   "\"{}\"; remove it or set \"control\"",
-                                   modes, mode));
-    }
-  }
-}
-
 // A positive, finite double that is not subnormal (a subnormal one has lost digits, and
 // its reciprocal is infinite).
 bool is_positive_normal(double x) { return x > 0 && std::isnormal(x); }
@@ -357,6 +305,9 @@ std::optional<double> parameter_of(const DimensionlessPoint& p, const std::strin
   if (key == "creation_timestep") return p.creation_timestep;
   if (key == "creation_time") return p.creation_time;
   if (key == "max_strain") return p.max_strain;
+  if (key == "viscous_number") return p.viscous_number;
+  if (key == "stress_stiffness_number") return p.stress_stiffness_number;
+  if (key == "stress_stokes_number") return p.stress_stokes_number;
   throw std::logic_error("parameter_of: no key " + key);
 }
 
@@ -399,6 +350,50 @@ std::string blamed_key(const DimensionlessPoint& point, const PointProblem& prob
 std::string value_text(const DimensionlessPoint& point, const std::string& key) {
   const auto value = parameter_of(point, key);
   return value ? fmt::format("{}", *value) : "\"auto\"";
+}
+
+// The target keys of each control mode: a point sets exactly those of its own mode.
+struct ControlKey {
+  const char* key;
+  bool rate, stress, pressure;  // used by that mode
+};
+constexpr ControlKey kControlKeys[] = {
+    {"stiffness_number", true, false, true},
+    {"stokes_number", true, false, true},
+    {"viscous_number", false, false, true},
+    {"stress_stiffness_number", false, true, false},
+    {"stress_stokes_number", false, true, false},
+};
+
+bool used_by(const ControlKey& k, ControlMode mode) {
+  return mode == ControlMode::rate ? k.rate : mode == ControlMode::stress ? k.stress : k.pressure;
+}
+
+// A missing target of the point's mode, or a target of another mode (its ranges exclude
+// 0, so 0 is "not given").
+void check_control_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                        const std::vector<std::size_t>& index) {
+  const char* mode = to_string(point.control);
+  for (const ControlKey& k : kControlKeys) {
+    const double value = parameter_of(point, k.key).value_or(0);
+    const std::string field = source_field(spec, index, k.key);
+    if (used_by(k, point.control) && value == 0) {
+      const std::string where =
+          point.control == ControlMode::rate ? "" : fmt::format(" with control \"{}\"", mode);
+      throw InputError(field, "(missing)",
+                       fmt::format("required key '{}' is missing{}; set it in base or sweep",
+                                   k.key, where));
+    }
+    if (!used_by(k, point.control) && value != 0) {
+      std::string modes;
+      for (ControlMode m : {ControlMode::rate, ControlMode::stress, ControlMode::pressure})
+        if (used_by(k, m)) modes += (modes.empty() ? "\"" : "\" or \"") + std::string(to_string(m));
+      throw InputError(field, fmt::format("{}", value),
+                       fmt::format("is a target of control {}\", not of this point's control "
+                                   "\"{}\"; remove it or set \"control\"",
+                                   modes, mode));
+    }
+  }
 }
 
 void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
