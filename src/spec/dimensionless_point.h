@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "spec/control_mode.h"
+#include "spec/shear_protocol.h"
 
 namespace rheo {
 
@@ -38,6 +39,15 @@ struct DimensionlessPoint {
   double viscous_number = 0;           // pressure: J = eta_f gamma_dot / P_yy
   double stress_stiffness_number = 0;  // stress: (sigma / eta_f) sqrt(rho a^3 / k_n)
   double stress_stokes_number = 0;     // stress: rho sigma a^2 / eta_f^2
+  // Protocol (docs/spec.md, "Protocols"). Parameters of the other protocols stay 0.
+  // Under "oscillatory" the stiffness and Stokes numbers are built on the angular
+  // frequency omega instead of the shear rate.
+  ShearProtocol protocol = ShearProtocol::steady;
+  double reversal_strain = 0;   // reversal: forward strain gamma_1; `strain` follows reversed
+  double strain_amplitude = 0;  // oscillatory: gamma_0 (strain = gamma_0 sin(omega t))
+  double cycles = 0;            // oscillatory: number of cycles run
+  double step_factor = 0;       // steps: the rate (stress) alternates 1, f, 1, f, ...
+  double step_strain = 0;       // steps: strain of each step; `strain` is the whole run
 };
 
 }  // namespace rheo

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "spec/control_mode.h"
+#include "spec/shear_protocol.h"
 
 namespace rheo {
 
@@ -61,6 +62,12 @@ struct LammpsSettings {
   double max_controlled_phi = 0; // "pressure": the box never compresses beyond it
   double control_time = 0;       // the controller's time constant
   std::int64_t control_every = 0;  // steps between controller updates
+  // Protocol (shear_protocol.h): under "oscillatory" shear_rate is omega, the rate the
+  // stiffness and Stokes numbers are built on, and the peak rate is strain_amplitude omega.
+  ShearProtocol protocol = ShearProtocol::steady;
+  double angular_frequency = 0;  // "oscillatory": omega (radians per time unit)
+  double strain_amplitude = 0;   // "oscillatory": gamma_0
+  double reversal_strain = 0;    // "reversal": forward strain before the reversal
   std::int64_t seed_large = 0;    // create_atoms seed of type 1
   std::int64_t seed_small = 0;    // create_atoms seed of type 2
 };
