@@ -1,6 +1,7 @@
 #include "render/input_renderer.h"
 
 #include "render/control_commands.h"
+#include "render/pair_commands.h"
 
 #include <fmt/format.h>
 
@@ -66,6 +67,7 @@ bool is_generated_line(const std::string& name, const std::string& text) {
       num + " remap x\nrun [1-9][0-9]*\nunfix 3\nrun [0-9]+");
   if (name == "compress_commands") return text.empty() || std::regex_match(text, compress);
   if (name == "shear_fix_command") return is_shear_fix_command(text);
+  if (name == "pair_commands") return is_pair_commands(text);
   return false;
 }
 
@@ -111,6 +113,7 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"h_cut", real(s.h_cut)},
       {"shear_rate", real(s.shear_rate)},
       {"shear_fix_command", shear_fix_command(s, point)},
+      {"pair_commands", pair_commands(s)},
       {"create_timestep", real(s.create_timestep)},
       {"create_steps", integer(s.create_steps)},
       {"create_thermo_every", integer(s.create_thermo_every)},

@@ -308,6 +308,14 @@ std::optional<double> parameter_of(const DimensionlessPoint& p, const std::strin
   if (key == "viscous_number") return p.viscous_number;
   if (key == "stress_stiffness_number") return p.stress_stiffness_number;
   if (key == "stress_stokes_number") return p.stress_stokes_number;
+  if (key == "reversal_strain") return p.reversal_strain;
+  if (key == "strain_amplitude") return p.strain_amplitude;
+  if (key == "cycles") return p.cycles;
+  if (key == "step_factor") return p.step_factor;
+  if (key == "step_strain") return p.step_strain;
+  if (key == "stress_ratio") return p.stress_ratio;
+  if (key == "rate_ratio") return p.rate_ratio;
+  if (key == "repulsion_length") return p.repulsion_length;
   throw std::logic_error("parameter_of: no key " + key);
 }
 
@@ -352,53 +360,154 @@ std::string value_text(const DimensionlessPoint& point, const std::string& key) 
   return value ? fmt::format("{}", *value) : "\"auto\"";
 }
 
-// The target keys of each control mode: a point sets exactly those of its own mode.
-struct ControlKey {
+// The keys that belong to one setting of a choice key (control, protocol, friction_model):
+// a point sets exactly the required ones of its own setting and none of another's (their
+// ranges exclude 0, so 0 is "not given"). `used[m]`: key used under setting m; `optional`:
+// it may be left out (it has a default).
+struct ChoiceKey {
   const char* key;
-  bool rate, stress, pressure;  // used by that mode
-};
-constexpr ControlKey kControlKeys[] = {
-    {"stiffness_number", true, false, true},
-    {"stokes_number", true, false, true},
-    {"viscous_number", false, false, true},
-    {"stress_stiffness_number", false, true, false},
-    {"stress_stokes_number", false, true, false},
+  std::vector<bool> used;
+  bool optional = false;
 };
 
-bool used_by(const ControlKey& k, ControlMode mode) {
-  return mode == ControlMode::rate ? k.rate : mode == ControlMode::stress ? k.stress : k.pressure;
-}
-
-// A missing target of the point's mode, or a target of another mode (its ranges exclude
-// 0, so 0 is "not given").
-void check_control_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
-                        const std::vector<std::size_t>& index) {
-  const char* mode = to_string(point.control);
-  for (const ControlKey& k : kControlKeys) {
+template <class Setting>
+void check_choice_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                       const std::vector<std::size_t>& index, const char* choice,
+                       const char* role, Setting setting, const std::vector<Setting>& settings,
+                       const std::vector<ChoiceKey>& keys) {
+  const auto setting_index = static_cast<std::size_t>(setting);
+  for (const ChoiceKey& k : keys) {
     const double value = parameter_of(point, k.key).value_or(0);
     const std::string field = source_field(spec, index, k.key);
-    if (used_by(k, point.control) && value == 0) {
-      const std::string where =
-          point.control == ControlMode::rate ? "" : fmt::format(" with control \"{}\"", mode);
+    const bool used = k.used[setting_index];
+    if (used && !k.optional && value == 0) {
+      const std::string where = setting_index == 0
+                                    ? ""
+                                    : fmt::format(" with {} \"{}\"", choice, to_string(setting));
       throw InputError(field, "(missing)",
                        fmt::format("required key '{}' is missing{}; set it in base or sweep",
                                    k.key, where));
     }
-    if (!used_by(k, point.control) && value != 0) {
-      std::string modes;
-      for (ControlMode m : {ControlMode::rate, ControlMode::stress, ControlMode::pressure})
-        if (used_by(k, m)) modes += (modes.empty() ? "\"" : "\" or \"") + std::string(to_string(m));
+    if (!used && value != 0) {
+      std::string owners;
+      for (Setting m : settings)
+        if (k.used[static_cast<std::size_t>(m)])
+          owners += (owners.empty() ? "\"" : "\" or \"") + std::string(to_string(m));
       throw InputError(field, fmt::format("{}", value),
-                       fmt::format("is a target of control {}\", not of this point's control "
-                                   "\"{}\"; remove it or set \"control\"",
-                                   modes, mode));
+                       fmt::format("{} {} {}\", not of this point's {} \"{}\"; remove it or "
+                                   "set \"{}\"",
+                                   role, choice, owners, choice, to_string(setting), choice));
     }
+  }
+}
+
+void check_control_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                        const std::vector<std::size_t>& index) {
+  // Under imposed stress the onset-stress ratio sets the stress instead of the rate, but
+  // the stress's own two numbers are still given: they are the numerics' scale.
+  static const std::vector<ChoiceKey> keys = {
+      {"stiffness_number", {true, false, true}},
+      {"stokes_number", {true, false, true}},
+      {"viscous_number", {false, false, true}},
+      {"stress_stiffness_number", {false, true, false}},
+      {"stress_stokes_number", {false, true, false}},
+  };
+  check_choice_keys(spec, point, index, "control", "is a target of", point.control,
+                    {ControlMode::rate, ControlMode::stress, ControlMode::pressure}, keys);
+}
+
+// Protocols: which control modes each runs under, and its keys.
+void check_protocol_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                         const std::vector<std::size_t>& index) {
+  static const std::vector<ChoiceKey> keys = {
+      //             steady reversal oscillatory steps
+      {"strain", {true, true, false, true}},
+      {"reversal_strain", {false, true, false, false}},
+      {"strain_amplitude", {false, false, true, false}},
+      {"cycles", {false, false, true, false}},
+      {"step_factor", {false, false, false, true}},
+      {"step_strain", {false, false, false, true}},
+  };
+  check_choice_keys(spec, point, index, "protocol", "is a parameter of", point.protocol,
+                    {ShearProtocol::steady, ShearProtocol::reversal, ShearProtocol::oscillatory,
+                     ShearProtocol::steps},
+                    keys);
+  const ShearProtocol p = point.protocol;
+  if (p == ShearProtocol::steady) return;
+  const std::string protocol_field = source_field(spec, index, "protocol");
+  const bool rate_only = p == ShearProtocol::reversal || p == ShearProtocol::oscillatory;
+  if (point.control == ControlMode::pressure ||
+      (rate_only && point.control != ControlMode::rate)) {
+    throw InputError(protocol_field, fmt::format("\"{}\"", to_string(p)),
+                     fmt::format("runs under control \"rate\"{}, not \"{}\"",
+                                 rate_only ? "" : " or \"stress\"", to_string(point.control)));
+  }
+  // The protocol fixes the run's length: there is no steady state to stop at.
+  if (point.target_error > 0) {
+    throw InputError(source_field(spec, index, "target_error"),
+                     fmt::format("{}", point.target_error),
+                     fmt::format("stops a steady run at an error; protocol \"{}\" has its own "
+                                 "length: remove target_error",
+                                 to_string(p)));
+  }
+  if (p == ShearProtocol::steps && point.strain / point.step_strain > kMaxProgramSteps) {
+    throw InputError(source_field(spec, index, "step_strain"), fmt::format("{}", point.step_strain),
+                     fmt::format("makes {:.3g} steps of the strain {}; at most {} are run",
+                                 std::ceil(point.strain / point.step_strain), point.strain,
+                                 kMaxProgramSteps));
+  }
+  if (p == ShearProtocol::steps && !(point.step_factor != 1)) {
+    throw InputError(source_field(spec, index, "step_factor"), "1",
+                     "a step program of factor 1 is steady shear: use protocol \"steady\"");
+  }
+}
+
+// Stress-activated friction: the onset ratio of the point's control mode; the repulsion's
+// length for "repulsion" only.
+void check_friction_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                         const std::vector<std::size_t>& index) {
+  static const std::vector<ChoiceKey> keys = {
+      //            constant critical_load repulsion
+      {"repulsion_length", {false, false, true}, true},
+  };
+  check_choice_keys(spec, point, index, "friction_model", "is a parameter of",
+                    point.friction_model,
+                    {FrictionModel::constant, FrictionModel::critical_load,
+                     FrictionModel::repulsion},
+                    keys);
+  const bool activated = point.friction_model != FrictionModel::constant;
+  const bool stress = point.control == ControlMode::stress;
+  const char* own = stress ? "stress_ratio" : "rate_ratio";
+  const char* other = stress ? "rate_ratio" : "stress_ratio";
+  const std::string model = fmt::format("\"{}\"", to_string(point.friction_model));
+  if (activated && point.control == ControlMode::pressure) {
+    throw InputError(source_field(spec, index, "friction_model"), model,
+                     "runs under control \"rate\" or \"stress\", not \"pressure\"");
+  }
+  for (const char* key : {"stress_ratio", "rate_ratio"}) {
+    const double value = parameter_of(point, key).value_or(0);
+    const std::string field = source_field(spec, index, key);
+    if (activated && key == std::string(own) && value == 0)
+      throw InputError(field, "(missing)",
+                       fmt::format("required key '{}' is missing with friction_model {} under "
+                                   "control \"{}\"; set it in base or sweep",
+                                   key, model, to_string(point.control)));
+    if (value != 0 && (!activated || key == std::string(other)))
+      throw InputError(field, fmt::format("{}", value),
+                       activated ? fmt::format("sets the onset stress under control \"{}\"; "
+                                               "this point's control \"{}\" uses '{}'",
+                                               stress ? "rate" : "stress",
+                                               to_string(point.control), own)
+                                 : "sets the onset stress of stress-activated friction; set "
+                                   "friction_model to \"critical_load\" or \"repulsion\"");
   }
 }
 
 void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                     const std::vector<std::size_t>& index) {
   check_control_keys(spec, point, index);
+  check_protocol_keys(spec, point, index);
+  check_friction_keys(spec, point, index);
   const auto problem = point_problem(point);
   if (!problem) return;
   const auto field = [&](const std::string& key) { return source_field(spec, index, key); };

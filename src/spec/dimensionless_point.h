@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "spec/control_mode.h"
+#include "spec/friction_model.h"
 #include "spec/shear_protocol.h"
 
 namespace rheo {
@@ -48,6 +49,13 @@ struct DimensionlessPoint {
   double cycles = 0;            // oscillatory: number of cycles run
   double step_factor = 0;       // steps: the rate (stress) alternates 1, f, 1, f, ...
   double step_strain = 0;       // steps: strain of each step; `strain` is the whole run
+  // Stress-activated friction (docs/spec.md, "Friction models"): the onset stress sigma*
+  // is set against the point's own stress (stress control) or fluid stress eta_f gamma_dot
+  // (rate control), so the stiffness and Stokes numbers stay numerical parameters.
+  FrictionModel friction_model = FrictionModel::constant;
+  double stress_ratio = 0;      // stress control: sigma / sigma*
+  double rate_ratio = 0;        // rate control: eta_f gamma_dot / sigma*
+  double repulsion_length = 0;  // repulsion: Debye length lambda / a; 0 = the default
 };
 
 }  // namespace rheo

@@ -23,6 +23,13 @@ std::int64_t saturating_round(double x) {
 
 }  // namespace
 
+std::int64_t program_step_count(const DimensionlessPoint& point) {
+  if (!(point.step_strain > 0) || !(point.strain > 0)) return 0;
+  // A last step shorter than 1e-9 of step_strain is round-off of an exact multiple.
+  return std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::ceil(point.strain / point.step_strain - 1e-9)));
+}
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   LammpsSettings s;  // a, rho, k_n keep their seed values
   const double a = s.radius_small;
@@ -119,6 +126,29 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
 
   const double strain_per_step = s.shear_rate * s.timestep;
   s.run_steps = saturating_round(point.strain / strain_per_step);
+  // The output interval's strain at the fastest rate of the run.
+  double fastest = 1;
+  s.protocol = point.protocol;
+  if (point.protocol == ShearProtocol::reversal) {
+    s.reversal_strain = point.reversal_strain;
+    s.run_steps = saturating_round((point.reversal_strain + point.strain) / strain_per_step);
+  } else if (point.protocol == ShearProtocol::oscillatory) {
+    // The stiffness and Stokes numbers name omega; the peak rate is gamma_0 omega.
+    s.angular_frequency = s.shear_rate;
+    s.strain_amplitude = point.strain_amplitude;
+    const double period_steps = 2 * kPi / (s.angular_frequency * s.timestep);
+    s.run_steps = saturating_round(point.cycles * period_steps);
+  } else if (point.protocol == ShearProtocol::steps && point.control == ControlMode::rate) {
+    // Each step's strain at its own rate.
+    double steps = 0, left = point.strain;
+    for (std::int64_t k = 0; left > 0 && k < program_step_count(point); ++k) {
+      const double g = std::min(left, point.step_strain);
+      steps += g / (program_step_factor(k, point.step_factor) * strain_per_step);
+      left -= g;
+    }
+    s.run_steps = saturating_round(steps);
+  }
+  if (point.protocol == ShearProtocol::steps) fastest = std::max(1.0, point.step_factor);
   if (point.control == ControlMode::stress) {
     // The rate is an output: the run ends when fix rheo/control has accumulated `strain`
     // (fix halt in in.run), at the latest after the steps of that strain at the arrest rate.
@@ -126,8 +156,27 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
     s.run_steps = saturating_round(
         std::min(kMaxRunSteps, point.strain / (s.arrest_shear_rate * s.timestep)));
   }
-  s.thermo_every =
-      std::max<std::int64_t>(1, saturating_round(kStressOutputStrain / strain_per_step));
+  s.thermo_every = std::max<std::int64_t>(
+      1, saturating_round(kStressOutputStrain / (fastest * strain_per_step)));
+  if (point.protocol == ShearProtocol::oscillatory)
+    s.thermo_every = std::max<std::int64_t>(
+        1, saturating_round(2 * kPi / (s.angular_frequency * s.timestep) /
+                            kOscillationSamplesPerCycle));
+
+  // The onset stress against the point's own stress scale (friction_model.h).
+  s.friction_model = point.friction_model;
+  if (point.friction_model != FrictionModel::constant) {
+    s.onset_stress = point.control == ControlMode::stress
+                         ? s.target_stress / point.stress_ratio
+                         : s.fluid_viscosity * s.shear_rate / point.rate_ratio;
+    const double force = kOnsetStressArea * a * a * s.onset_stress;
+    if (point.friction_model == FrictionModel::critical_load) s.critical_load = force;
+    if (point.friction_model == FrictionModel::repulsion) {
+      s.repulsion_force = force;
+      s.repulsion_length =
+          (point.repulsion_length > 0 ? point.repulsion_length : kDefaultRepulsionLength) * a;
+    }
+  }
 
   s.seed_large = point.seed;
   s.seed_small = point.seed + 1;

@@ -59,6 +59,24 @@ inline constexpr double kMaxControlledPhi = 0.70;
 // Steps between two controller updates (and stress evaluations).
 inline constexpr std::int64_t kControlEverySteps = 10;
 
+// Protocols (docs/spec.md, "Protocols"): stress outputs per oscillation cycle (harmonics
+// up to the 9th are fitted per cycle: analysis/oscillatory_moduli.h), and the most steps a
+// step program may hold (each is a pair of numbers on the fix's line).
+inline constexpr double kOscillationSamplesPerCycle = 200;
+inline constexpr double kMaxProgramSteps = 100;
+// Stress-activated friction (docs/physics.md): sigma* = F / (kOnsetStressArea a^2) for the
+// critical load F_CL or the repulsion F_0, and the default Debye length of the repulsion
+// (Mari et al. 2014 use lambda = 0.02 a).
+inline constexpr double kOnsetStressArea = 6 * 3.14159265358979323846;
+inline constexpr double kDefaultRepulsionLength = 0.02;
+
+// The rate factor of step k (0-based) of a step program: 1, f, 1, f, ...
+inline double program_step_factor(std::int64_t k, double step_factor) {
+  return k % 2 == 0 ? 1.0 : step_factor;
+}
+// Number of steps of a step program: the last may be shorter than step_strain.
+std::int64_t program_step_count(const DimensionlessPoint& point);
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point);
 
 }  // namespace rheo

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "spec/control_mode.h"
+#include "spec/friction_model.h"
 #include "spec/shear_protocol.h"
 
 namespace rheo {
@@ -68,6 +69,13 @@ struct LammpsSettings {
   double angular_frequency = 0;  // "oscillatory": omega (radians per time unit)
   double strain_amplitude = 0;   // "oscillatory": gamma_0
   double reversal_strain = 0;    // "reversal": forward strain before the reversal
+  // Stress-activated friction (friction_model.h); 0 under "constant". Both models' onset
+  // stress is sigma* = F / (6 pi a^2), F = F_CL or F_0 (docs/physics.md).
+  FrictionModel friction_model = FrictionModel::constant;
+  double onset_stress = 0;       // sigma*
+  double critical_load = 0;      // "critical_load": F_CL of pair granular/clm
+  double repulsion_force = 0;    // "repulsion": F_0, the repulsion at contact
+  double repulsion_length = 0;   // "repulsion": lambda (length units)
   std::int64_t seed_large = 0;    // create_atoms seed of type 1
   std::int64_t seed_small = 0;    // create_atoms seed of type 2
 };

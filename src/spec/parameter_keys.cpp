@@ -49,7 +49,8 @@ const std::vector<ParameterKey>& parameter_keys() {
       {"mu", K::real, true, 0, false, kInf, false, "friction coefficient"},
       {"phi", K::real, true, 0, true, kMaxPhi, true,
        "volume fraction; spheres cannot pack beyond 0.74"},
-      {"strain", K::real, true, 0, true, kInf, false, "total shear strain"},
+      // Required except under protocol "oscillatory" (campaign_points.cpp checks per point).
+      {"strain", K::real, false, 0, true, kInf, false, "total shear strain"},
       {"size_ratio", K::real, false, 1, false, kInf, false,
        "large radius over small radius"},
       {"kt_over_kn", K::real, false, 0, false, 1, false,
@@ -83,14 +84,41 @@ const std::vector<ParameterKey>& parameter_keys() {
        "imposed stress in units of the contact scale: (sigma / eta_f) sqrt(rho a^3 / k_n)"},
       {"stress_stokes_number", K::real, false, 0, true, kInf, false,
        "imposed stress in units of the fluid's: rho sigma a^2 / eta_f^2"},
+      {"protocol", K::choice, false, 0, false, 3, false,
+       "what the shear run does in time: \"steady\", \"reversal\", \"oscillatory\" or "
+       "\"steps\""},
+      {"reversal_strain", K::real, false, 0, true, kInf, false,
+       "strain sheared forward before the reversal"},
+      {"strain_amplitude", K::real, false, 0, true, kInf, false,
+       "oscillatory strain amplitude gamma_0"},
+      {"cycles", K::integer, false, 1, false, 100000, false,
+       "number of oscillation cycles, 1 to 100000"},
+      {"step_factor", K::real, false, 0, true, kInf, false,
+       "ratio of the second rate (or stress) of a step program to the first"},
+      {"step_strain", K::real, false, 0, true, kInf, false, "strain of each step"},
+      {"friction_model", K::choice, false, 0, false, 2, false,
+       "how contacts rub: \"constant\", \"critical_load\" or \"repulsion\""},
+      {"stress_ratio", K::real, false, 0, true, kInf, false,
+       "imposed stress over the onset stress, sigma / sigma*"},
+      {"rate_ratio", K::real, false, 0, true, kInf, false,
+       "fluid stress over the onset stress, eta_f gamma_dot / sigma*"},
+      {"repulsion_length", K::real, false, 0, true, 1, false,
+       "Debye length of the repulsion over the small radius, lambda / a"},
   };
   return keys;
 }
 
 const std::vector<std::string>& choice_names(const ParameterKey& key) {
   static const std::vector<std::string> control = {"rate", "stress", "pressure"};
+  static const std::vector<std::string> protocol = {"steady", "reversal", "oscillatory",
+                                                    "steps"};
+  static const std::vector<std::string> friction = {"constant", "critical_load", "repulsion"};
   static const std::vector<std::string> none;
-  return std::string(key.name) == "control" ? control : none;
+  const std::string name = key.name;
+  return name == "control" ? control
+         : name == "protocol" ? protocol
+         : name == "friction_model" ? friction
+                                    : none;
 }
 
 std::vector<std::string> parameter_key_names() {
@@ -216,6 +244,17 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "viscous_number") point.viscous_number = x;
   else if (key == "stress_stiffness_number") point.stress_stiffness_number = x;
   else if (key == "stress_stokes_number") point.stress_stokes_number = x;
+  else if (key == "protocol") point.protocol = static_cast<ShearProtocol>(static_cast<int>(x));
+  else if (key == "reversal_strain") point.reversal_strain = x;
+  else if (key == "strain_amplitude") point.strain_amplitude = x;
+  else if (key == "cycles") point.cycles = x;
+  else if (key == "step_factor") point.step_factor = x;
+  else if (key == "step_strain") point.step_strain = x;
+  else if (key == "friction_model")
+    point.friction_model = static_cast<FrictionModel>(static_cast<int>(x));
+  else if (key == "stress_ratio") point.stress_ratio = x;
+  else if (key == "rate_ratio") point.rate_ratio = x;
+  else if (key == "repulsion_length") point.repulsion_length = x;
   else throw std::logic_error("set_parameter: no key " + key);
 }
 

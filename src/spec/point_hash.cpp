@@ -58,6 +58,19 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
     all["stress_stiffness_number"] = canonical_real(p.stress_stiffness_number);
   if (p.stress_stokes_number != 0)
     all["stress_stokes_number"] = canonical_real(p.stress_stokes_number);
+  if (p.protocol != ShearProtocol::steady)
+    all["protocol"] = fmt::format("\"{}\"", to_string(p.protocol));
+  if (p.protocol == ShearProtocol::oscillatory) all.erase("strain");  // cycles say it
+  if (p.reversal_strain != 0) all["reversal_strain"] = canonical_real(p.reversal_strain);
+  if (p.strain_amplitude != 0) all["strain_amplitude"] = canonical_real(p.strain_amplitude);
+  if (p.cycles != 0) all["cycles"] = canonical_real(p.cycles);
+  if (p.step_factor != 0) all["step_factor"] = canonical_real(p.step_factor);
+  if (p.step_strain != 0) all["step_strain"] = canonical_real(p.step_strain);
+  if (p.friction_model != FrictionModel::constant)
+    all["friction_model"] = fmt::format("\"{}\"", to_string(p.friction_model));
+  if (p.stress_ratio != 0) all["stress_ratio"] = canonical_real(p.stress_ratio);
+  if (p.rate_ratio != 0) all["rate_ratio"] = canonical_real(p.rate_ratio);
+  if (p.repulsion_length != 0) all["repulsion_length"] = canonical_real(p.repulsion_length);
   std::string text = "{";
   for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
@@ -83,7 +96,7 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   }
   j["mu"] = p.mu;
   j["phi"] = p.phi;
-  j["strain"] = p.strain;
+  if (p.protocol != ShearProtocol::oscillatory) j["strain"] = p.strain;
   j["size_ratio"] = p.size_ratio;
   j["kt_over_kn"] = p.kt_over_kn;
   j["h_min"] = p.h_min;
@@ -104,6 +117,17 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   if (p.viscous_number != 0) j["viscous_number"] = p.viscous_number;
   if (p.stress_stiffness_number != 0) j["stress_stiffness_number"] = p.stress_stiffness_number;
   if (p.stress_stokes_number != 0) j["stress_stokes_number"] = p.stress_stokes_number;
+  if (p.protocol != ShearProtocol::steady) j["protocol"] = to_string(p.protocol);
+  if (p.reversal_strain != 0) j["reversal_strain"] = p.reversal_strain;
+  if (p.strain_amplitude != 0) j["strain_amplitude"] = p.strain_amplitude;
+  if (p.cycles != 0) j["cycles"] = static_cast<std::int64_t>(p.cycles);
+  if (p.step_factor != 0) j["step_factor"] = p.step_factor;
+  if (p.step_strain != 0) j["step_strain"] = p.step_strain;
+  if (p.friction_model != FrictionModel::constant)
+    j["friction_model"] = to_string(p.friction_model);
+  if (p.stress_ratio != 0) j["stress_ratio"] = p.stress_ratio;
+  if (p.rate_ratio != 0) j["rate_ratio"] = p.rate_ratio;
+  if (p.repulsion_length != 0) j["repulsion_length"] = p.repulsion_length;
   return j;
 }
 

@@ -1,0 +1,58 @@
+#include "render/pair_commands.h"
+
+#include <fmt/format.h>
+
+#include <regex>
+#include <sstream>
+#include <vector>
+
+namespace rheo {
+namespace {
+
+std::string real(double x) { return fmt::format("{:.6g}", x); }
+
+}  // namespace
+
+std::string pair_commands(const LammpsSettings& s) {
+  const std::string lubrication = fmt::format("lubricate/bmpoly {} 1 1 {} {} 1 0",
+                                              real(s.fluid_viscosity), real(s.h_min),
+                                              real(s.h_cut));
+  if (s.friction_model == FrictionModel::critical_load)
+    return fmt::format(
+        "pair_style hybrid/overlay granular/clm {}\n"
+        "pair_coeff * * granular/clm {} 0 {} 0 {} {}\n"
+        "pair_coeff * * lubricate/bmpoly\n"
+        "compute friction all pair granular/clm",
+        lubrication, real(s.k_n), real(s.k_t), real(s.mu), real(s.critical_load));
+  return fmt::format(
+      "pair_style hybrid/overlay granular {}\n"
+      "pair_coeff * * granular hooke {} 0 tangential linear_history {} 0 {}\n"
+      "pair_coeff * * lubricate/bmpoly",
+      lubrication, real(s.k_n), real(s.k_t), real(s.mu));
+}
+
+bool is_pair_commands(const std::string& text) {
+  static const std::string num = R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)";
+  static const std::string lubrication =
+      " lubricate/bmpoly " + num + " 1 1 " + num + " " + num + " 1 0";
+  static const std::vector<std::regex> lines = {
+      std::regex("pair_style hybrid/overlay (granular|granular/clm)" + lubrication),
+      std::regex("pair_coeff \\* \\* granular hooke " + num + " 0 tangential linear_history " +
+                 num + " 0 " + num),
+      std::regex("pair_coeff \\* \\* granular/clm " + num + " 0 " + num + " 0 " + num + " " +
+                 num),
+      std::regex("pair_coeff \\* \\* lubricate/bmpoly"),
+      std::regex("compute friction all pair granular/clm"),
+  };
+  if (text.empty() || text.back() == '\n') return false;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    bool known = false;
+    for (const auto& form : lines) known = known || std::regex_match(line, form);
+    if (!known) return false;
+  }
+  return text.rfind("pair_style ", 0) == 0;
+}
+
+}  // namespace rheo
