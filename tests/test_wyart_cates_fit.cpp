@@ -14,9 +14,11 @@
 namespace rheo::analysis {
 namespace {
 
-// phi_DST < 0.56 < phi_mu: the densest phi is S-shaped but still flows at every stress.
+// phi_DST = 0.5634 lies between the two densest phi: 0.56 thickens continuously (max
+// slope 0.91), 0.57 discontinuously (1.27) and, below phi_mu, still flows at every stress
+// (an imposed-stress campaign measures its S-shaped branch).
 const WyartCatesParameters kTruth = {1.2, 0.64, 0.575, 1.3, 1.0};
-const std::vector<double> kPhi = {0.48, 0.51, 0.53, 0.545, 0.56};
+const std::vector<double> kPhi = {0.48, 0.51, 0.53, 0.545, 0.56, 0.57};
 
 std::vector<double> stresses() {  // 0.02 .. 100, both sides of s* = 1.3
   std::vector<double> s;
@@ -78,17 +80,24 @@ TEST(WyartCates, UnitAmplitudeLawHoldsAFixed) {
 
 // 3 % noise, 100 seeds: each parameter's pull (fit - truth)/error is standard normal if
 // the errors are honest. Bands as in test_fits: 1 sigma coverage in [0.55, 0.85], 2 sigma
-// >= 0.90, |mean pull| < 0.35 (3.5 standard errors of a mean of 100), none beyond 4.5.
+// >= 0.90, |mean pull| < 0.35 (3.5 standard errors of a mean of 100), none beyond 4.5;
+// the same coverage bands for the predicted phi_DST and its linearised error.
 TEST(WyartCates, NoisyDataPullsAreStandard) {
   const std::vector<double> truth = truth_vector(kTruth);
   const int n_seeds = 100;
   std::vector<int> within1(5, 0), within2(5, 0);
   std::vector<double> pull_sum(5, 0.0), pull_max(5, 0.0);
   double chi2_sum = 0;
+  const double phi_dst = predict_dst_onset(kTruth).phi;
+  int dst_within1 = 0, dst_within2 = 0;
   for (int seed = 0; seed < n_seeds; ++seed) {
     const WyartCatesFit f = fit_wyart_cates(law_data(kTruth, 0.03, 100 + seed));
     ASSERT_TRUE(f.converged) << "seed " << seed << ": " << f.message;
     chi2_sum += f.chi2_per_dof;
+    const DstOnset d = predict_dst_onset(f);
+    ASSERT_TRUE(d.found) << d.message;
+    dst_within1 += std::abs(d.phi - phi_dst) < d.phi_err;
+    dst_within2 += std::abs(d.phi - phi_dst) < 2 * d.phi_err;
     for (std::size_t k = 0; k < 5; ++k) {
       const double pull = (f.values[k] - truth[k]) / f.std_errors[k];
       within1[k] += std::abs(pull) < 1;
@@ -108,7 +117,12 @@ TEST(WyartCates, NoisyDataPullsAreStandard) {
     EXPECT_LT(std::abs(pull_sum[k] / n_seeds), 0.35) << names[k];
     EXPECT_LT(pull_max[k], 4.5) << names[k];
   }
-  EXPECT_NEAR(chi2_sum / n_seeds, 1.0, 0.1);  // 65 dof: SE of the mean ~ 0.018
+  std::printf("phi_DST within 1 sigma %.2f  2 sigma %.2f\n", dst_within1 / double(n_seeds),
+              dst_within2 / double(n_seeds));
+  EXPECT_GE(dst_within1, 0.55 * n_seeds);
+  EXPECT_LE(dst_within1, 0.85 * n_seeds);
+  EXPECT_GE(dst_within2, 0.90 * n_seeds);
+  EXPECT_NEAR(chi2_sum / n_seeds, 1.0, 0.1);  // 79 dof: SE of the mean ~ 0.016
 }
 
 // ---- DST onset ----------------------------------------------------------------------------
@@ -300,8 +314,8 @@ TEST(WyartCates, LeavesOutBadPointsWithReasons) {
 
 // A stress error moves a point along the law. With sigma_s = 5 % of s on top of 3 % on
 // eta_r, 20 seeds: the effective variance brings the mean chi2/dof back to ~1 (its SE
-// over 20 fits of 65 dof is 0.04; the fit itself sits ~0.07 high without stress errors,
-// so 1 +- 0.15), while neglecting the stress error leaves it ~0.2 high.
+// over 20 fits of 79 dof is 0.04; the fit itself sits ~0.07 high without stress errors,
+// so 1 +- 0.15), while neglecting the stress error leaves it ~0.3 high.
 TEST(WyartCates, StressErrorsEnterAsEffectiveVariance) {
   const std::vector<double> truth = truth_vector(kTruth);
   double chi2_with = 0, chi2_without = 0;

@@ -259,7 +259,8 @@ std::string format_number(double v) {
 // ---- the steepest slope ------------------------------------------------------------------
 
 // With x = (s*/s)^beta, u = ln x, the thickening happens for u within [-36, 6]: below, f
-// is 1 to round-off; above, f < e^-400.
+// is 1 to round-off; above, f < e^-400. The slope varies on a scale of 1 in u (its factor
+// x e^-x), so a grid step of 0.2 brackets the maximum for the golden section.
 double slope_at_u(double phi, double u, const WyartCatesParameters& p) {
   const double s = p.s_star * std::exp(-u / p.beta);
   return log_slope(phi, s, p);
@@ -267,7 +268,7 @@ double slope_at_u(double phi, double u, const WyartCatesParameters& p) {
 
 ThickeningSlope max_over_stress(double phi, const WyartCatesParameters& p) {
   const double u_lo = -36, u_hi = 6;
-  const int n = 840;
+  const int n = 210;
   int best = 0;
   double best_slope = -kInf;
   for (int k = 0; k <= n; ++k) {
