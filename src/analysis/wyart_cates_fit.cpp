@@ -292,10 +292,11 @@ ThickeningSlope max_over_stress(double phi, const WyartCatesParameters& p) {
       fd = slope_at_u(phi, d, p);
     }
   }
-  const double u = 0.5 * (a + b);
-  const double sl = slope_at_u(phi, u, p);
-  if (!(sl >= best_slope)) return {best_slope, p.s_star * std::exp(-(u_lo + (u_hi - u_lo) *
-                                                                            best / n) / p.beta)};
+  double u = 0.5 * (a + b), sl = slope_at_u(phi, u, p);
+  if (!(sl >= best_slope)) {  // a flat top at the grid's end: keep the grid point
+    u = u_lo + (u_hi - u_lo) * best / n;
+    sl = best_slope;
+  }
   return {sl, p.s_star * std::exp(-u / p.beta)};
 }
 
