@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "spec/repulsion_coefficients.h"
+
 namespace rheo {
 namespace {
 
@@ -24,11 +26,24 @@ std::string pair_commands(const LammpsSettings& s) {
         "pair_coeff * * lubricate/bmpoly\n"
         "compute friction all pair granular/clm",
         lubrication, real(s.k_n), real(s.k_t), real(s.mu), real(s.critical_load));
+  std::string repulsion_style, repulsion_coeffs;
+  if (s.friction_model == FrictionModel::repulsion) {
+    RepulsionInput input;
+    input.f0 = s.repulsion_force;
+    input.debye_length = s.repulsion_length;
+    input.radius_small = s.radius_small;
+    input.radius_large = s.radius_large;
+    const RepulsionCoefficients c = repulsion_coefficients(input);
+    repulsion_style = " " + repulsion_pair_style_args(c);
+    repulsion_coeffs = repulsion_pair_coeff_lines(c);  // newline-terminated lines
+    repulsion_coeffs.insert(0, "\n");
+    repulsion_coeffs.pop_back();
+  }
   return fmt::format(
-      "pair_style hybrid/overlay granular {}\n"
+      "pair_style hybrid/overlay granular {}{}\n"
       "pair_coeff * * granular hooke {} 0 tangential linear_history {} 0 {}\n"
-      "pair_coeff * * lubricate/bmpoly",
-      lubrication, real(s.k_n), real(s.k_t), real(s.mu));
+      "pair_coeff * * lubricate/bmpoly{}",
+      lubrication, repulsion_style, real(s.k_n), real(s.k_t), real(s.mu), repulsion_coeffs);
 }
 
 bool is_pair_commands(const std::string& text) {
@@ -36,7 +51,9 @@ bool is_pair_commands(const std::string& text) {
   static const std::string lubrication =
       " lubricate/bmpoly " + num + " 1 1 " + num + " " + num + " 1 0";
   static const std::vector<std::regex> lines = {
-      std::regex("pair_style hybrid/overlay (granular|granular/clm)" + lubrication),
+      std::regex("pair_style hybrid/overlay (granular|granular/clm)" + lubrication +
+                 "( yukawa/colloid " + num + " " + num + ")?"),
+      std::regex("pair_coeff [12] [12] yukawa/colloid " + num + " " + num),
       std::regex("pair_coeff \\* \\* granular hooke " + num + " 0 tangential linear_history " +
                  num + " 0 " + num),
       std::regex("pair_coeff \\* \\* granular/clm " + num + " 0 " + num + " 0 " + num + " " +

@@ -5,7 +5,8 @@
 //   pair_coeff * * lubricate/bmpoly
 // under friction_model "constant"; granular/clm in place of granular, with its
 // frictional-contact counts (compute friction), under "critical_load"; and yukawa/colloid
-// overlaid under "repulsion" (docs/physics.md). Only the terms a scene's physics uses.
+// overlaid under "repulsion", one amplitude and cutoff per type pair
+// (spec/repulsion_coefficients.h, docs/physics.md). Only the terms a scene's physics uses.
 // Built from validated numbers only, and checked against these forms before rendering.
 #include <string>
 

@@ -103,6 +103,16 @@ ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSetti
     // No contact at all is a mean overlap of 0: nothing is too soft.
     stats.mean_overlap_over_a = pair_sum > 0 ? overlap_sum / pair_sum / settings.radius_small : 0;
     stats.contact_number = n > 0 ? 2 * pair_sum / rows / n : 0;
+    const auto frictional = block->column_index("c_friction[1]");
+    const auto touching = block->column_index("c_friction[2]");
+    if (frictional && touching) {
+      double f = 0, t = 0;
+      for (std::size_t i = first; i < block->rows.size(); ++i) {
+        f += block->rows[i][*frictional];
+        t += block->rows[i][*touching];
+      }
+      stats.frictional_fraction = t > 0 ? f / t : 0;
+    }
     return stats;
   }
   return stats;
@@ -145,6 +155,15 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
 
   result.analysis_json =
       analysis::analysis_record_json(run, contacts.mean_overlap_over_a, contacts.contact_number);
+  if (settings.friction_model != FrictionModel::constant) {
+    // What the thickening analysis scales the stress with (docs/analysis.md).
+    auto record = nlohmann::json::parse(result.analysis_json);
+    record["friction"] = {{"model", to_string(settings.friction_model)},
+                          {"onset_stress", settings.onset_stress}};
+    if (contacts.frictional_fraction)
+      record["friction"]["frictional_fraction"] = *contacts.frictional_fraction;
+    result.analysis_json = record.dump();
+  }
   return result;
 }
 

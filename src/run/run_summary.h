@@ -30,9 +30,12 @@ void attach_worker_records(PointResult& result, const std::string& point_dir);
 // columns of in.run (sum of overlaps, number of touching pairs) over the second half of
 // the shear run: the mean overlap per contact in units of a, and the contact number
 // Z = 2 pairs / N. Empty members when the log has no such columns.
+// Under friction_model "critical_load" also the fraction of touching pairs that are
+// frictional (F_n >= F_CL), from the `compute friction all pair granular/clm` columns.
 struct ContactStatistics {
   std::optional<double> mean_overlap_over_a;
   std::optional<double> contact_number;
+  std::optional<double> frictional_fraction;
 };
 ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSettings& settings);
 

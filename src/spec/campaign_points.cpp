@@ -13,6 +13,7 @@
 #include "common/input_error.h"
 #include "spec/auto_timestep.h"
 #include "spec/lammps_mapping.h"
+#include "spec/repulsion_coefficients.h"
 
 namespace rheo {
 namespace {
@@ -153,6 +154,38 @@ std::optional<PointProblem> point_problem(const DimensionlessPoint& point) {
                         fmt::format("the lubrication reach of two large particles, 2 a_large "
                                     "+ h_cut = {}, must be <= half the box length (= {})",
                                     reach, settings.box_length / 2)};
+  }
+  if (settings.friction_model == FrictionModel::repulsion) {
+    // Its stiffness F_0 / lambda at contact (and e-fold more per lambda of overlap) must stay
+    // below the contacts' k_n, which the timestep resolves (docs/physics.md).
+    const double stiffness = settings.repulsion_force / settings.repulsion_length;
+    if (!(stiffness <= kMaxRepulsionStiffness * settings.k_n)) {
+      return PointProblem{point.control == ControlMode::stress ? "stress_ratio" : "rate_ratio",
+                          fmt::format("gives a repulsion F_0 = {:.3g} whose stiffness F_0 / "
+                                      "lambda = {:.3g} exceeds {} k_n = {:.3g}: raise the ratio "
+                                      "or lower the point's stress numbers",
+                                      settings.repulsion_force, stiffness,
+                                      kMaxRepulsionStiffness, kMaxRepulsionStiffness * settings.k_n),
+                          false, std::nullopt};
+    }
+    const double repulsion_reach =
+        2 * large + kRepulsionCutoffDecayLengths * settings.repulsion_length;
+    if (!(repulsion_reach <= settings.box_length / 2)) {
+      return PointProblem{"repulsion_length",
+                          fmt::format("the repulsion's reach 2 a_large + {} lambda = {} must be "
+                                      "<= half the box length (= {})",
+                                      kRepulsionCutoffDecayLengths, repulsion_reach,
+                                      settings.box_length / 2),
+                          false, std::nullopt};
+    }
+  }
+  if (settings.friction_model == FrictionModel::critical_load &&
+      !is_positive_normal(settings.critical_load)) {
+    return PointProblem{point.control == ControlMode::stress ? "stress_ratio" : "rate_ratio",
+                        fmt::format("gives a critical load F_CL = {} that is not a usable "
+                                    "positive number",
+                                    settings.critical_load),
+                        false, std::nullopt};
   }
   const bool explicit_dt = point.timestep.has_value();
   if (!is_positive_normal(settings.timestep) ||

@@ -69,6 +69,10 @@ inline constexpr double kMaxProgramSteps = 100;
 // (Mari et al. 2014 use lambda = 0.02 a).
 inline constexpr double kOnsetStressArea = 6 * 3.14159265358979323846;
 inline constexpr double kDefaultRepulsionLength = 0.02;
+// The repulsion's stiffness at contact, F_0 / lambda, at most this fraction of k_n: the
+// timestep resolves the contact spring, and the exponential stiffens e-fold per lambda of
+// overlap (yukawa/colloid continues it into the overlap).
+inline constexpr double kMaxRepulsionStiffness = 0.5;
 
 // The rate factor of step k (0-based) of a step program: 1, f, 1, f, ...
 inline double program_step_factor(std::int64_t k, double step_factor) {
