@@ -3,6 +3,8 @@
 // no LAMMPS types, so that tests/test_control_law.cpp checks them on their own.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 namespace rheo::control {
 
@@ -87,6 +89,34 @@ inline bool refuses_strain(const PressureTarget& target, double phi, double eps_
 // L_y = L_y0 exp(eps tau).
 inline double expm1_ratio(double x) {
   return x == 0.0 ? 1.0 : std::expm1(x) / x;
+}
+
+// A step program (`steps n f_1 g_1 ... f_n g_n`): segment k holds factor[k] times the base
+// target (rate or stress) until the path strain (the integral of |rate| dt) within it
+// reaches strain[k] (> 0); the last segment's target stays.
+struct StepProgram {
+  std::vector<double> factor;
+  std::vector<double> strain;
+};
+
+struct StepPosition {
+  int segment = 0;        // index into the program (0-based)
+  double path = 0;        // path strain within the segment
+};
+
+// Adds a step's path strain dpath (>= 0). At the first step at which the segment's path
+// strain reaches its g_k the next segment starts, with path 0: the switch comes at most
+// one step's strain after g_k, and that overshoot stays with the finished segment.
+// Returns true on a switch.
+inline bool advance(const StepProgram& program, StepPosition& position, double dpath) {
+  position.path += dpath;
+  const auto segment = static_cast<std::size_t>(position.segment);
+  if (program.factor.empty() || segment >= program.factor.size() - 1 ||
+      position.path < program.strain[segment])
+    return false;
+  position.segment++;
+  position.path = 0;
+  return true;
 }
 
 }  // namespace rheo::control

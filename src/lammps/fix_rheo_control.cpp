@@ -1,7 +1,10 @@
 #include "lammps/fix_rheo_control.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -36,8 +39,15 @@ const char *status_text(int status)
 }
 
 // Restart record: a tag and version, then the controller's state.
-constexpr double kRestartTag = 16.0e6 + 1;
-constexpr int kRestartSize = 6;
+constexpr double kRestartTag = 16.0e6 + 2;
+constexpr int kRestartSize = 11;
+
+bool is_keyword(const char *word)
+{
+  for (const char *k : {"rate", "stress", "oscillate", "pressure", "steps"})
+    if (strcmp(word, k) == 0) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -46,8 +56,8 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   const std::string usage = "Illegal fix rheo/control command: ";
   if (narg < 7 || strcmp(arg[3], "every") != 0 || strcmp(arg[5], "stress_compute") != 0)
     error->all(FLERR, usage + "expected `fix ID all rheo/control every N stress_compute "
-                              "CID rate R | stress S R0 T Rmax Rarrest [pressure P T Emax "
-                              "phi_max]`");
+                              "CID rate R | stress S R0 T Rmax Rarrest | oscillate G0 W "
+                              "[pressure P T Emax phi_max] [steps n f_1 g_1 ... f_n g_n]`");
   if (utils::is_integer(arg[4])) control_every_ = utils::inumeric(FLERR, arg[4], false, lmp);
   if (!utils::is_integer(arg[4]) || control_every_ <= 0)
     error->all(FLERR, usage + "every N must be a positive integer, got '{}'", arg[4]);
@@ -68,10 +78,17 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   };
 
   bool rate_given = false;
+  std::vector<std::string> factor_text;    // f_k as given: checked once the mode is known
+  auto not_oscillating = [&](const char *keyword) {
+    if (oscillate_mode_)
+      error->all(FLERR, usage + "oscillate cannot be combined with {} (exactly one of rate, "
+                                "stress and oscillate)", keyword);
+  };
   for (int iarg = 7; iarg < narg;) {
     if (strcmp(arg[iarg], "rate") == 0) {
       if (rate_given || stress_mode_)
         error->all(FLERR, usage + "rate and stress given twice or both");
+      not_oscillating("rate");
       need(iarg + 1, 1, "rate", "R");
       rate_ = positive(iarg + 1, "rate", "R");
       rate_given = true;
@@ -79,6 +96,7 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
     } else if (strcmp(arg[iarg], "stress") == 0) {
       if (rate_given || stress_mode_)
         error->all(FLERR, usage + "rate and stress given twice or both");
+      not_oscillating("stress");
       need(iarg + 1, 5, "stress", "S R0 T Rmax Rarrest");
       stress_target_.stress = positive(iarg + 1, "stress", "S");
       rate_ = positive(iarg + 2, "stress", "R0");
@@ -103,11 +121,63 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
                    arg[iarg + 4]);
       pressure_mode_ = true;
       iarg += 5;
+    } else if (strcmp(arg[iarg], "oscillate") == 0) {
+      if (oscillate_mode_) error->all(FLERR, usage + "oscillate given twice");
+      if (rate_given || stress_mode_)
+        error->all(FLERR, usage + "oscillate cannot be combined with {} (exactly one of rate, "
+                                  "stress and oscillate)", rate_given ? "rate" : "stress");
+      oscillate_mode_ = true;
+      need(iarg + 1, 2, "oscillate", "G0 W");
+      amplitude_ = positive(iarg + 1, "oscillate", "G0");
+      omega_ = positive(iarg + 2, "oscillate", "W");
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "steps") == 0) {
+      if (!factor_text.empty()) error->all(FLERR, usage + "steps given twice");
+      need(iarg + 1, 1, "steps", "n f_1 g_1 ... f_n g_n");
+      int n = 0;
+      if (utils::is_integer(arg[iarg + 1])) n = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!utils::is_integer(arg[iarg + 1]) || n <= 0)
+        error->all(FLERR, usage + "steps n must be a positive integer, got '{}'", arg[iarg + 1]);
+      int given = 0;
+      while (iarg + 2 + given < narg && !is_keyword(arg[iarg + 2 + given])) given++;
+      if (given != 2 * n)
+        error->all(FLERR, usage + "steps n = {} expects 2n = {} numbers f_1 g_1 ... f_n g_n, "
+                                  "got {}", n, 2 * n, given);
+      for (int k = 0; k < n; k++) {
+        const char *f = arg[iarg + 2 + 2 * k];
+        if (!utils::is_double(f) || !std::isfinite(utils::numeric(FLERR, f, false, lmp)))
+          error->all(FLERR, usage + "steps f_{} must be a number, got '{}'", k + 1, f);
+        factor_text.emplace_back(f);
+        program_.factor.push_back(utils::numeric(FLERR, f, false, lmp));
+        const std::string g = "g_" + std::to_string(k + 1);
+        program_.strain.push_back(positive(iarg + 3 + 2 * k, "steps", g.c_str()));
+      }
+      iarg += 2 + 2 * n;
     } else {
       error->all(FLERR, usage + "unknown keyword '{}'", arg[iarg]);
     }
   }
-  if (!rate_given && !stress_mode_) error->all(FLERR, usage + "one of rate or stress is required");
+  if (!rate_given && !stress_mode_ && !oscillate_mode_)
+    error->all(FLERR, usage + "one of rate or stress is required, or oscillate");
+  // The oscillation's tilt is a closed form at a fixed L_y.
+  if (oscillate_mode_ && pressure_mode_)
+    error->all(FLERR, usage + "oscillate cannot be combined with pressure");
+  if (oscillate_mode_ && !program_.factor.empty())
+    error->all(FLERR, usage + "steps needs rate or stress, not oscillate");
+  for (size_t k = 0; k < program_.factor.size(); k++) {
+    if (stress_mode_ && !(program_.factor[k] > 0))
+      error->all(FLERR, usage + "steps f_{} must be positive under stress, got '{}'", k + 1,
+                 factor_text[k]);
+    if (rate_given && program_.factor[k] == 0)
+      error->all(FLERR, usage + "steps f_{} must be nonzero under rate, got '{}'", k + 1,
+                 factor_text[k]);
+  }
+  base_rate_ = rate_;
+  base_stress_ = stress_target_.stress;
+  if (!program_.factor.empty()) {
+    if (stress_mode_) stress_target_.stress = program_.factor[0] * base_stress_;
+    else rate_ = program_.factor[0] * base_rate_;
+  }
 
   if (igroup != 0) error->all(FLERR, usage + "the group must be all");
   if (!domain->triclinic) error->all(FLERR, usage + "requires a triclinic box (region prism)");
@@ -128,7 +198,7 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   irregular_ = new Irregular(lmp);
 
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
 }
@@ -177,6 +247,23 @@ void FixRheoControl::init()
 
   for (int i = 0; i < 6; i++) domain->h_rate[i] = 0.0;
   for (int i = 0; i < 3; i++) domain->h_ratelo[i] = 0.0;
+  // t0 and the tilt at t0, at the first run's start: no step passes between the fix's
+  // definition and it, and only here is LAMMPS's clock right after a read_restart
+  // (Integrate::init resets atimestep to the restart's step, atime to 0). A restarted fix
+  // continues the time since t0 it stored.
+  if (!anchored_) {
+    t0_ = simulation_time(update->beginstep) - time_at_anchor_;
+    if (!restored_) tilt_t0_ = domain->xy;
+    anchored_ = true;
+  }
+  if (oscillate_mode_) {
+    // The rate at the run's start (fix deform's wiggle leaves h_rate 0 until its first
+    // end_of_step).
+    const double phase = omega_ * time_since_t0(update->beginstep);
+    rate_ = amplitude_ * omega_ * cos(phase);
+    domain->h_rate[5] = omega_ * (amplitude_ * domain->yprd) * cos(phase);
+    return;
+  }
   // A constant rate moves the box as fix deform does, from the run's start to its end;
   // a controlled one from one update to the next.
   last_control_step_ = update->beginstep;
@@ -197,6 +284,17 @@ void FixRheoControl::setup(int /*vflag*/)
 bigint FixRheoControl::next_control_step(bigint step) const
 {
   return (step / control_every_ + 1) * control_every_;
+}
+
+// LAMMPS's simulation time (thermo's `time`) at a step of the current run.
+double FixRheoControl::simulation_time(bigint step) const
+{
+  return update->atime + (step - update->atimestep) * update->dt;
+}
+
+double FixRheoControl::time_since_t0(bigint step) const
+{
+  return anchored_ ? simulation_time(step) - t0_ : time_at_anchor_;
 }
 
 double FixRheoControl::volume_fraction() const
@@ -227,25 +325,52 @@ void FixRheoControl::start_segment(bigint step, bigint horizon)
   domain->h_ratelo[1] = 0.0;
 }
 
-// fix deform's end_of_step for xy (and y trate), in its order of operations.
-void FixRheoControl::move_box(bigint step)
+// The segment's tilt and y bounds at this step (fix deform's ERATE, or TRATE in y).
+double FixRheoControl::segment_tilt(bigint step, double *ylo, double *yhi) const
 {
   const Segment &s = segment_;
   const double tau = (step - s.start_step) * update->dt;
-  double ylo = domain->boxlo[1], yhi = domain->boxhi[1];
+  *ylo = domain->boxlo[1];
+  *yhi = domain->boxhi[1];
   if (pressure_mode_ && eps_yy_ != 0.0) {
-    ylo = 0.5 * (s.ylo + s.yhi) - 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
-    yhi = 0.5 * (s.ylo + s.yhi) + 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
+    *ylo = 0.5 * (s.ylo + s.yhi) - 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
+    *yhi = 0.5 * (s.ylo + s.yhi) + 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
   }
-  double tilt;
   if (eps_yy_ == 0.0) {
     double delta = step - s.start_step;
     if (delta != 0.0) delta /= s.horizon_step - s.start_step;
-    tilt = s.tilt + delta * (s.tilt_stop - s.tilt);
-  } else {
-    tilt = s.tilt + rate_ * (s.yhi - s.ylo) * tau * control::expm1_ratio(eps_yy_ * tau);
+    return s.tilt + delta * (s.tilt_stop - s.tilt);
   }
+  return s.tilt + rate_ * (s.yhi - s.ylo) * tau * control::expm1_ratio(eps_yy_ * tau);
+}
 
+void FixRheoControl::move_box(bigint step)
+{
+  double ylo, yhi;
+  const double tilt = segment_tilt(step, &ylo, &yhi);
+  set_tilt(tilt, ylo, yhi);
+  if (pressure_mode_ && eps_yy_ != 0.0) domain->h_rate[5] = rate_ * domain->yprd;
+}
+
+// The oscillation in closed form from t0, as fix deform's wiggle from its run's start:
+// tilt = tilt(t0) + G0 L_y sin(W tau), h_rate = W G0 L_y cos(W tau), flips as for the rate.
+void FixRheoControl::oscillate_box(bigint step)
+{
+  const double phase = omega_ * time_since_t0(step);
+  const double tilt_amplitude = amplitude_ * domain->yprd;
+  set_tilt(tilt_t0_ + tilt_amplitude * sin(phase), domain->boxlo[1], domain->boxhi[1]);
+  domain->h_rate[5] = omega_ * tilt_amplitude * cos(phase);
+  rate_ = amplitude_ * omega_ * cos(phase);
+  const double strain = amplitude_ * sin(phase);
+  // |the strain's change| is |rate| dt but for the step in which the rate changes sign.
+  path_strain_ += fabs(strain - strain_);
+  strain_ = strain;
+}
+
+// fix deform's end_of_step for xy (and y trate), in its order of operations, from the
+// tilt and y bounds for this step.
+void FixRheoControl::set_tilt(double tilt, double ylo, double yhi)
+{
   // Closest to the current tilt modulo the box length (it may have flipped since).
   const double *h = domain->h;
   const double denom = domain->boxhi[0] - domain->boxlo[0];
@@ -286,7 +411,6 @@ void FixRheoControl::move_box(bigint step)
   domain->xy = tilt;
   domain->set_global_box();
   domain->set_local_box();
-  if (pressure_mode_ && eps_yy_ != 0.0) domain->h_rate[5] = rate_ * domain->yprd;
   if (force->kspace) force->kspace->setup();
 }
 
@@ -309,8 +433,17 @@ void FixRheoControl::pre_exchange()
 void FixRheoControl::end_of_step()
 {
   const bigint step = update->ntimestep;
-  move_box(step);
-  strain_ += rate_ * update->dt;
+  if (oscillate_mode_) {
+    oscillate_box(step);
+  } else {
+    move_box(step);
+    strain_ += rate_ * update->dt;
+    const double path = fabs(rate_) * update->dt;
+    path_strain_ += path;
+    // Before the controller's update: an update at the switch step has the new target.
+    if (!program_.factor.empty() && control::advance(program_, position_, path))
+      next_program_segment(step);
+  }
   if (controls() && step % control_every_ == 0 && status_ == control::kRunning) control(step);
   if (status_ != control::kRunning) {
     if (!status_logged_ && comm->me == 0)
@@ -319,6 +452,19 @@ void FixRheoControl::end_of_step()
     status_logged_ = true;
     timer->force_timeout();
   }
+}
+
+// The step program's next segment, from this step: its rate (a new box segment, as at a
+// run's start), or its stress target (the controller's rate carries on).
+void FixRheoControl::next_program_segment(bigint step)
+{
+  const double factor = program_.factor[position_.segment];
+  if (stress_mode_) {
+    stress_target_.stress = factor * base_stress_;
+    return;
+  }
+  rate_ = factor * base_rate_;
+  start_segment(step, controls() ? next_control_step(step) : update->endstep);
 }
 
 // One controller update from the stress tallied at this step, then a new segment.
@@ -355,6 +501,8 @@ double FixRheoControl::compute_vector(int n)
     case 2: return volume_fraction();
     case 3: return status_;
     case 4: return strain_;
+    case 5: return program_.factor.empty() ? 0.0 : position_.segment;
+    case 6: return path_strain_;
     default: return 0.0;
   }
 }
@@ -362,15 +510,27 @@ double FixRheoControl::compute_vector(int n)
 void FixRheoControl::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double state[kRestartSize] = {kRestartTag, rate_, eps_yy_, strain_, time_at_cap_,
-                                      static_cast<double>(status_)};
+  // The time since t0, not t0: this LAMMPS's restart files do not keep update->atime, so
+  // its clock restarts at 0 in the run after read_restart.
+  const double state[kRestartSize] = {kRestartTag,
+                                      rate_,
+                                      eps_yy_,
+                                      strain_,
+                                      time_at_cap_,
+                                      static_cast<double>(status_),
+                                      time_since_t0(update->ntimestep),
+                                      tilt_t0_,
+                                      static_cast<double>(position_.segment),
+                                      position_.path,
+                                      path_strain_};
   const int size = kRestartSize * sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(state, sizeof(double), kRestartSize, fp);
 }
 
 // The fix line given after read_restart sets the targets; the state continues. A rate
-// fixed by the line (`rate R`) stays the line's.
+// fixed by the line (`rate R`) stays the line's, times the step program's factor of the
+// stored segment.
 void FixRheoControl::restart(char *buf)
 {
   double state[kRestartSize];
@@ -382,4 +542,17 @@ void FixRheoControl::restart(char *buf)
   strain_ = state[3];
   time_at_cap_ = stress_mode_ ? state[4] : 0.0;
   status_ = static_cast<int>(state[5]);
+  time_at_anchor_ = state[6];
+  tilt_t0_ = state[7];
+  anchored_ = false;
+  restored_ = true;
+  path_strain_ = state[10];
+  if (!program_.factor.empty()) {
+    const int last = static_cast<int>(program_.factor.size()) - 1;
+    position_.segment = std::min(static_cast<int>(state[8]), last);
+    position_.path = state[9];
+    const double factor = program_.factor[position_.segment];
+    if (stress_mode_) stress_target_.stress = factor * base_stress_;
+    else rate_ = factor * base_rate_;
+  }
 }

@@ -1,20 +1,28 @@
 /* ----------------------------------------------------------------------
-   fix rheo/control: a rheometer's box. Shears the box in xy at an imposed rate or at the
-   rate that holds a target shear stress, and optionally moves the y extent (the gradient
-   direction) to hold a target particle pressure P_yy (docs/control.md).
+   fix rheo/control: a rheometer's box. Shears the box in xy at an imposed rate, at the
+   rate that holds a target shear stress, or in an oscillation of imposed strain, and
+   optionally moves the y extent (the gradient direction) to hold a target particle
+   pressure P_yy (docs/control.md).
 
      fix ID all rheo/control every N stress_compute CID keyword args ...
 
        N = update the controller every N steps (the box moves every step)
        CID = a `compute pressure NULL pair`: sigma_xy = -P_xy and P_yy are read from it,
              at the control steps only
-       keyword = rate or stress (exactly one), pressure (optional)
+       keyword = rate, stress or oscillate (exactly one), pressure, steps (optional)
          rate R                      constant shear rate R (1/time): d(xy)/dt = R L_y
          stress S R0 T Rmax Rarrest  hold sigma_xy = S (> 0), starting at rate R0, time
                                      constant T, rate cap Rmax, arrest below Rarrest
+         oscillate G0 W              shear strain G0 sin(W (t - t0)) (G0, W > 0), t the
+                                     simulation time, t0 the time the fix was defined
+                                     (kept through restarts); not with pressure or steps
          pressure P T Emax phi_max   hold P_yy = P (> 0) by changing L_y, time constant
                                      T, |d ln L_y / dt| <= Emax, volume fraction kept in
                                      [0.05, phi_max]
+         steps n f_1 g_1 ... f_n g_n with rate or stress: segment k holds f_k R (f_k != 0,
+                                     < 0 reverses) or f_k S (f_k > 0) until the path
+                                     strain (integral of |rate| dt) in it reaches g_k > 0;
+                                     the last target then stays
 
    Shears the box as `fix deform 1 xy erate R remap v` does: domain->h_rate[5] and
    h_ratelo carry the rate (lubricate/bmpoly's imposed flow, remapped and ghost
@@ -25,9 +33,11 @@
 
    Output (global vector, intensive, every step): [1] shear rate, [2] strain rate of
    L_y, [3] volume fraction, [4] status (0 running, 1 arrested, 2 unreachable: rate
-   at its cap, 3 volume fraction out of bounds), [5] shear strain since the fix was
-   defined. A status other than 0 ends the run as `fix halt ... error soft` does.
-   Restart: the controller's state (rate, strain rate, strain, time at the cap, status).
+   at its cap, 3 volume fraction out of bounds), [5] signed shear strain since the fix
+   was defined, [6] step program segment (0-based; 0 without steps), [7] path strain
+   (integral of |rate| dt) since the fix was defined. A status other than 0 ends the run
+   as `fix halt ... error soft` does. Restart: the controller's state (rate, strain rate,
+   strains, time at the cap, status, time since t0 and the tilt at t0, segment).
 
    Registered at run time by rheo::register_styles().
 ------------------------------------------------------------------------- */
@@ -67,7 +77,13 @@ class FixRheoControl : public Fix {
   };
 
   void start_segment(bigint step, bigint horizon);
+  double segment_tilt(bigint step, double *ylo, double *yhi) const;
   void move_box(bigint step);
+  void oscillate_box(bigint step);
+  void set_tilt(double tilt, double ylo, double yhi);
+  void next_program_segment(bigint step);
+  double simulation_time(bigint step) const;
+  double time_since_t0(bigint step) const;
   void control(bigint step);
   bigint next_control_step(bigint step) const;
   double volume_fraction() const;
@@ -78,13 +94,25 @@ class FixRheoControl : public Fix {
   class Compute *pressure_compute_ = nullptr;
   class Irregular *irregular_ = nullptr;
 
-  bool stress_mode_ = false, pressure_mode_ = false;
+  bool stress_mode_ = false, pressure_mode_ = false, oscillate_mode_ = false;
   rheo::control::StressTarget stress_target_{};
   rheo::control::PressureTarget pressure_target_{};
 
+  // oscillate: strain amplitude G0 and angular frequency W; t0 and the tilt at t0.
+  double amplitude_ = 0, omega_ = 0;
+  // t0 is taken at the first run's init (anchored_); before it the time since t0 is
+  // time_at_anchor_ (0, or the restart's). restored_: tilt_t0_ came from a restart.
+  double t0_ = 0, tilt_t0_ = 0, time_at_anchor_ = 0;
+  bool anchored_ = false, restored_ = false;
+  // steps: the program, the base target it multiplies, where it stands.
+  rheo::control::StepProgram program_;
+  double base_rate_ = 0, base_stress_ = 0;
+  rheo::control::StepPosition position_;
+
   double rate_ = 0;            // shear rate gamma_dot
   double eps_yy_ = 0;          // d ln L_y / dt
-  double strain_ = 0;          // accumulated shear strain
+  double strain_ = 0;          // signed shear strain, integral of the rate
+  double path_strain_ = 0;     // integral of |rate| dt
   double time_at_cap_ = 0;
   int status_ = rheo::control::kRunning;
   bool status_logged_ = false;
