@@ -130,8 +130,9 @@ TEST(FixRheoControlOscillate, IsFixDeformWiggleOverOneRunFromT0) {
   // 5.5 +- 0.24 < L_x / 2 (no flip). fix deform's init leaves h_rate[5] = 0 for the
   // first step (it cannot set a rate that varies), ours has the rate at t0, so the pair
   // forces are velocity-independent here (contacts without damping or friction, no
-  // lubrication): the runs differ then only by the rounding of the phase. Box, h_rate,
-  // positions, velocities, spins agree to 1e-9 relative (measured: printed).
+  // lubrication; with it the runs differ by 4e-3 after 2000 steps): the runs differ then
+  // only by the rounding of the phase. Box, h_rate, positions, velocities, spins agree
+  // to 1e-9 relative (round-off grown over 2000 steps; 0 measured).
   const double G0 = 0.02, period = 0.25, W = 2 * kPi / period;
   BoxState runs[2];
   for (int k = 0; k < 2; k++) {
