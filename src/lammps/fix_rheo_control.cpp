@@ -533,10 +533,13 @@ void FixRheoControl::write_restart(FILE *fp)
 // stored segment.
 void FixRheoControl::restart(char *buf)
 {
+  // The tag first: an older record is shorter than this one.
+  double tag;
+  memcpy(&tag, buf, sizeof(tag));
+  if (tag != kRestartTag)
+    error->all(FLERR, "Fix rheo/control: the restart file's state is not this version's");
   double state[kRestartSize];
   memcpy(state, buf, sizeof(state));
-  if (state[0] != kRestartTag)
-    error->all(FLERR, "Fix rheo/control: the restart file's state is not this fix's");
   if (stress_mode_) rate_ = state[1];
   if (pressure_mode_) eps_yy_ = state[2];
   strain_ = state[3];
