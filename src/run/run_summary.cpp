@@ -45,14 +45,21 @@ std::optional<std::string> instability_reason(const StressSeries& series,
   // timestep scan never had a negative sample after the first 10 % of the strain. Short
   // runs are still in the start-up transient, where contacts made by the creation stage
   // unload elastically and the stress may change sign: the check skips the first strain
-  // unit, or the first half of a shorter run.
+  // unit, or the first half of a shorter run. Under a protocol the stress's sign is taken
+  // against the rate's (a reversal turns both); an oscillation's elastic part takes work
+  // back in every cycle, so it has no such test.
+  if (settings.protocol == ShearProtocol::oscillatory) return std::nullopt;
   const std::size_t n = series.samples.size();
   const double total_strain = n > 0 ? series.samples.back().time * settings.shear_rate : 0;
   const double skip_strain = std::min(1.0, 0.5 * total_strain);
   std::size_t skip = 0;
   while (skip < n && series.samples[skip].time * settings.shear_rate < skip_strain) ++skip;
   std::size_t negative = 0;
-  for (std::size_t i = skip; i < n; ++i) negative += series.samples[i].pressure[3] > 0;
+  for (std::size_t i = skip; i < n; ++i) {
+    const double rate = series.samples[i].shear_rate;
+    const double sign = std::isfinite(rate) && rate < 0 ? -1 : 1;
+    negative += sign * series.samples[i].pressure[3] > 0;
+  }
   const double fraction = n > skip ? static_cast<double>(negative) / (n - skip) : 0;
   if (n - skip >= 20 && fraction > kMaxNegativeStressFraction) {
     return fmt::format("numerically unstable: the shear stress is negative in {:.0f} % of "
