@@ -107,6 +107,22 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 }  // namespace
 
+StepPosition step_position(const ProtocolDescription& d, double time) {
+  StepPosition p;
+  double start = 0;
+  for (int k = 0;; ++k) {
+    const double rate = d.shear_rate * (k % 2 ? d.step_factor : 1.0);
+    const double stop = start + d.step_strain / std::abs(rate);
+    if (time <= stop * (1 + 1e-9) || k > 1000000) {
+      p.index = k;
+      p.rate = rate;
+      p.path_strain = k * d.step_strain + std::abs(rate) * (time - start);
+      return p;
+    }
+    start = stop;
+  }
+}
+
 ProtocolDescription protocol_description(const DimensionlessPoint& point,
                                          const LammpsSettings& settings) {
   ProtocolDescription d;

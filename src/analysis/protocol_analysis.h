@@ -86,6 +86,15 @@ struct RateStep {
   bool complete = false;     // the series covers the whole step
 };
 
+// Where a time falls in a rate-step program: the step, its imposed rate and the path strain
+// (integral of |gdot|) up to that time. description.shear_rate and step_strain positive.
+struct StepPosition {
+  int index = 0;
+  double rate = 0;
+  double path_strain = 0;
+};
+StepPosition step_position(const ProtocolDescription& description, double time);
+
 struct StepsResult {
   std::vector<RateStep> steps;
 };

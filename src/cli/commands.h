@@ -60,6 +60,7 @@ struct SeriesArgs {
   std::string db_path;
   std::string point_hash;
   std::string plot;
+  long long cycle = -1;  // oscillatory: the cycle of the Lissajous figure; -1 = last whole
 };
 int series_command(const SeriesArgs& args);
 

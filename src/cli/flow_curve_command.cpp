@@ -10,6 +10,7 @@
 // pasted into it as one parenthesised condition on the `results` view. The store is opened
 // read-write only at the end, to record the fit (tables fits, fit_points); a database that
 // cannot be written gets a warning and no record. The report: analysis/flow_curve_report.h.
+// Protocol points (oscillatory, reversal, steps) are reported by protocol_flow_curve.h.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -29,6 +30,7 @@
 #include "analysis/viscosity_fits.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
+#include "cli/protocol_flow_curve.h"
 #include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/flow_curve_selection.h"
@@ -221,6 +223,8 @@ int flow_curve_command(const FlowCurveArgs& args) {
   {
     const auto store = ResultsStore::open_read_only(args.db_path);
     selection = select_flow_curve_runs(store, args.campaign, args.where);
+    // Oscillatory, reversal and step campaigns get their own report (protocol_flow_curve.h).
+    if (const auto status = protocol_flow_curve(args, store, selection)) return *status;
   }
   ControlMode mode = ControlMode::rate;
   try {

@@ -127,6 +127,10 @@ int main(int argc, char** argv) {
   series_cmd->add_option("--db", series.db_path, "SQLite results database")->required();
   series_cmd->add_option("--point", series.point_hash, "point hash")->required();
   series_cmd->add_option("--plot", series.plot, "figure file (.png or .svg)");
+  series_cmd->add_option("--cycle", series.cycle,
+                         "oscillatory points: the cycle index of the Lissajous figure "
+                         "(default: the last whole cycle)")
+      ->check(CLI::NonNegativeNumber);
 
   ConvergenceArgs conv;
   auto* conv_cmd = app.add_subcommand(

@@ -1,6 +1,7 @@
-// `rheo-campaign series --db PATH --point HASH [--plot FILE]`: eta_r against strain of the
-// done run of one point (the seed's Fig. 1(e)), re-analysed from its stored samples: where
-// the steady state starts, its mean and error, the flags, and a coarse strain profile.
+// `rheo-campaign series --db PATH --point HASH [--plot FILE] [--cycle K]`: eta_r against
+// strain of the done run of one point (the seed's Fig. 1(e)), re-analysed from its stored
+// samples: where the steady state starts, its mean and error, the flags, and a coarse
+// strain profile. Protocol points (oscillatory, reversal, steps): protocol_series.h.
 // The point and its stored averages are read through store/stored_point.h.
 #include <fmt/format.h>
 
@@ -17,9 +18,11 @@
 #include "analysis/value_format.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
+#include "cli/protocol_series.h"
 #include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/results_store.h"
+#include "store/protocol_runs.h"
 #include "store/stored_point.h"
 
 namespace rheo::cli {
@@ -94,6 +97,15 @@ int series_command(const SeriesArgs& args) {
     throw std::runtime_error("run " + std::to_string(id) + " of point " + hash +
                              " has no stored samples");
   }
+  // Oscillatory, reversal and step points: their own report (protocol_series.h).
+  const auto description =
+      analysis::protocol_description_from_json(stored_point_json(store, hash).value_or("{}"),
+                                               shear_rate);
+  if (description.protocol != ShearProtocol::steady)
+    return protocol_series(args, point, id, series, description, stored);
+  if (args.cycle >= 0)
+    throw InputError("--cycle", std::to_string(args.cycle),
+                     "only oscillatory points have cycles (this one is steady)");
   // What the rheometer held, as stored with the analysis (rate control if not recorded).
   analysis::RunControl control;
   control.shear_rate = shear_rate;
