@@ -223,6 +223,12 @@ TEST(ProtocolAnalysis, StepMeansAndTransients) {
     EXPECT_NEAR(s.initial_eta_r, first, 2e-3);
     EXPECT_NEAR(s.transient, first - ends[k], 3e-3);
   }
+  // The schedule itself: t = 22 is 2 time units (0.8 strain) into the 4R step.
+  const StepPosition p = step_position(d, 22);
+  EXPECT_EQ(p.index, 1);
+  EXPECT_DOUBLE_EQ(p.rate, 0.4);
+  EXPECT_NEAR(p.path_strain, 2.8, 1e-12);
+  EXPECT_EQ(step_position(d, 20).index, 0);  // a step's end time is still that step
   const auto main = protocol_eta_r(a);
   ASSERT_TRUE(main);
   EXPECT_NEAR(main->mean, 10, 1e-3);

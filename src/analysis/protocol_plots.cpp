@@ -141,7 +141,7 @@ void plot_lissajous(const LissajousCycle& c, const std::filesystem::path& output
   body += fmt::format("set multiplot layout 1,2 title {} noenhanced\n",
                       gnuplot_quote(options.title.empty() ? fmt::format("cycle {}", c.index)
                                                           : options.title + fmt::format(", cycle {}", c.index)));
-  body += "set key top left\nset size ratio 1\n";
+  body += "set key below\nset size ratio 1\n";
   body += "set xlabel '{/:Italic γ} / {/:Italic γ}_0'\n" + y;
   body += "plot " + samples + " using 1:3 with lines lw 2.5 lc rgb '#0072B2' title 'elastic', \\\n"
           "     " + first + " using 1:3 with lines dt 2 lw 1.5 lc rgb '" + kGrey +

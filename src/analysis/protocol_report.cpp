@@ -190,11 +190,11 @@ std::string moduli_sweeps_text(const std::vector<ModuliSweep>& sweeps) {
                        amplitude ? "omega" : "gamma_0", s.fixed);
     out += "  G', G'' in units of eta_f omega (G''/(eta_f omega) = eta'/eta_f), |eta*| in "
            "eta_f; each +- 1 s.e.\n";
-    out += fmt::format("  {:>10}  {:>18}  {:>18}  {:>16}  {:>14}  {:>16}  {:>6}  {}\n",
+    out += fmt::format("  {:>10}  {:>20}  {:>20}  {:>20}  {:>20}  {:>22}  {:>6}  {}\n",
                        amplitude ? "gamma_0" : "omega", "G'/(eta_f w)", "G''/(eta_f w)",
                        "|eta*|/eta_f", "delta (deg)", "I3/I1", "cycles", "replicas");
     for (const ModuliRow& r : s.rows) {
-      out += fmt::format("  {:>10.4g}  {:>18}  {:>18}  {:>16}  {:>14}  {:>16}  {:>6}  {}{}\n",
+      out += fmt::format("  {:>10.4g}  {:>20}  {:>20}  {:>20}  {:>20}  {:>22}  {:>6}  {}{}\n",
                          amplitude ? r.strain_amplitude : r.angular_frequency, cell(r.storage),
                          cell(r.loss), cell(r.complex_viscosity), cell(r.phase_angle_degrees),
                          cell(r.third_harmonic), r.steady_cycles, r.point_hashes.size(),

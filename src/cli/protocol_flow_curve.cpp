@@ -111,7 +111,7 @@ std::optional<int> protocol_flow_curve(const FlowCurveArgs& args, const ResultsS
         std::vector<analysis::StrainCurve> curves;
         for (const auto& row : reversals) {
           if (!row.response.ok()) continue;
-          curves.push_back({fmt::format("φ = {:.4g}, γ_1 = {:.4g} ({} replica{})", row.phi,
+          curves.push_back({fmt::format("φ = {:.4g}, γ₁ = {:.4g} ({} replica{})", row.phi,
                                         row.reversal_strain, row.response.n_replicas,
                                         row.response.n_replicas == 1 ? "" : "s"),
                             row.response.strain, row.response.mean, row.response.std_error,

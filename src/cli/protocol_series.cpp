@@ -108,7 +108,7 @@ int oscillatory(const SeriesArgs& args, const StoredPoint& point, const StressSe
     cycle.shear_stress.push_back(-s.pressure[3]);
   }
   analysis::PlotOptions options;
-  options.title = fmt::format("point {}, φ = {:.4g}, γ_0 = {:.4g}", point.hash, point.phi, g0);
+  options.title = fmt::format("point {}, φ = {:.4g}, γ₀ = {:.4g}", point.hash, point.phi, g0);
   analysis::plot_lissajous(cycle, args.plot, options);
   fmt::print("\nwrote plot (elastic and viscous Lissajous figures of cycle {}): {}\n",
              drawn->index, args.plot);

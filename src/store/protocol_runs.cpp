@@ -1,19 +1,13 @@
 #include "store/protocol_runs.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <stdexcept>
-
 namespace rheo {
 namespace {
 
+// A SQL string literal: hashes come from the store, but are quoted all the same.
 std::string quoted_hash(const std::string& hash) {
-  if (hash.empty() || !std::all_of(hash.begin(), hash.end(), [](unsigned char c) {
-        return std::isxdigit(c) != 0;
-      }))
-    throw std::invalid_argument("a point hash is hexadecimal digits: " + hash);
-  return "'" + hash + "'";
+  std::string quoted = "'";
+  for (char c : hash) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
+  return quoted + "'";
 }
 
 }  // namespace

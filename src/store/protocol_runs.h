@@ -17,8 +17,7 @@ struct StoredProtocolRun {
   std::string point_json;   // canonical point JSON (spec/point_hash.h)
 };
 
-// By point hash, for those of `hashes` that have a done run. Hashes must be hexadecimal
-// (they are pasted into the statement; std::invalid_argument otherwise).
+// By point hash, for those of `hashes` that have a done run (hashes quoted as SQL strings).
 std::map<std::string, StoredProtocolRun> stored_protocol_runs(
     const ResultsStore& store, const std::vector<std::string>& hashes);
 
