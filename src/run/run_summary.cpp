@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_record.h"
+#include "analysis/protocol_analysis.h"
 #include "analysis/quality_flags.h"
 #include "analysis/rheology_quantities.h"
 #include "render/point_folder.h"
@@ -140,8 +141,54 @@ analysis::RunControl run_control(const DimensionlessPoint& point,
   return control;
 }
 
+namespace {
+
+nlohmann::json optional_json(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
+
+// A protocol run (reversal, oscillation, steps): its own analysis (analysis/
+// protocol_analysis.h) under analysis_json.protocol, and as the point's eta_r the
+// oscillation's |eta*| / eta_f, the reversal's forward steady value or the first step's.
+// The flags are a steady point's, with the oscillation's steady cycles (or the reversal's
+// forward plateau) for the plateau.
+PointResult summarise_protocol_run(const StressSeries& series, const DimensionlessPoint& point,
+                                   const LammpsSettings& settings,
+                                   const ContactStatistics& contacts) {
+  const auto analysis = analysis::analyse_protocol(
+      series, analysis::protocol_description(point, settings), settings.fluid_viscosity);
+  if (!analysis.ok()) throw std::runtime_error("protocol analysis: " + analysis.error);
+  PointResult result;
+  if (const auto eta_r = analysis::protocol_eta_r(analysis)) {
+    result.eta_r = finite(eta_r->mean);
+    result.eta_r_err = finite(eta_r->std_error);
+  }
+  result.n_samples = static_cast<std::int64_t>(series.samples.size());
+  analysis::SteadyStateEstimate settled;
+  if (analysis.reversal) settled = analysis.reversal->curve.forward.steady_state;
+  if (analysis.oscillatory)
+    settled.no_plateau = analysis.oscillatory->moduli.few_steady_cycles ||
+                         analysis.oscillatory->moduli.transient_at_limit;
+  // The flow's Stokes number at its fastest: gamma_0 omega in an oscillation.
+  const double stokes_number = point.protocol == ShearProtocol::oscillatory
+                                   ? point.stokes_number * point.strain_amplitude
+                                   : point.stokes_number * std::max(1.0, point.step_factor);
+  result.quality_flags = analysis::to_string(analysis::quality_flags(
+      settled, contacts.mean_overlap_over_a, stokes_number, settings.realised_a_over_L));
+  nlohmann::json record;
+  record["protocol"] = analysis::protocol_json(analysis);
+  record["contacts"] = {{"mean_overlap_over_a", optional_json(contacts.mean_overlap_over_a)},
+                        {"contact_number", optional_json(contacts.contact_number)}};
+  result.analysis_json = record.dump();
+  return result;
+}
+
+}  // namespace
+
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings, const ContactStatistics& contacts) {
+  if (settings.protocol != ShearProtocol::steady)
+    return summarise_protocol_run(series, point, settings, contacts);
   const auto run = analysis::analyse_run(series, run_control(point, settings),
                                          settings.fluid_viscosity);
   const auto& q = run.quantities;
