@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -379,9 +380,19 @@ class CampaignRun {
         measured = fmt::format(", shear rate {:.4g}", *measured_rate);
       if (s.control == ControlMode::pressure && measured_phi)
         measured = fmt::format(", phi {:.4f}", *measured_phi);
-      fmt::print("[{}/{}] {} phi={:g}: strain {:.2f} of {:g}{}, {} ({:.0f} s)\n", w.ordinal,
-                 share_.size(), w.record.hash, w.record.point.phi, strain, w.record.point.strain,
-                 measured, rate, elapsed);
+      // An oscillation's strain goes back and forth: its progress is in cycles.
+      const std::string done =
+          s.protocol == ShearProtocol::oscillatory
+              ? fmt::format("cycle {:.2f} of {:g}", static_cast<double>(*steps) * s.timestep *
+                                                       s.angular_frequency / (2 * M_PI),
+                            w.record.point.cycles)
+              : s.protocol == ShearProtocol::reversal  // the path strain, at |rate| constant
+              ? fmt::format("strain {:.2f} of {:g}",
+                            static_cast<double>(*steps) * s.timestep * s.shear_rate,
+                            w.record.point.strain + s.reversal_strain)
+              : fmt::format("strain {:.2f} of {:g}", strain, w.record.point.strain);
+      fmt::print("[{}/{}] {} phi={:g}: {}{}, {} ({:.0f} s)\n", w.ordinal, share_.size(),
+                 w.record.hash, w.record.point.phi, done, measured, rate, elapsed);
       w.last_steps = static_cast<double>(*steps);
       w.last_reading = now;
     }
