@@ -3,7 +3,9 @@
 // mu_roll = 0 the scene is granular without rolling bit for bit; on two spheres held in
 // place with a relative spin, the resisting torque follows the spring k_roll R xi_r up to
 // its cap mu_roll F_n R (granular's formulas, checked against the numbers written out
-// here); in a sheared packing at phi = 0.55 it raises the shear stress.
+// here); in a sheared packing at phi = 0.55 it raises the shear stress. And a defect of
+// LAMMPS 29 Sep 2021: under newton off the rolling spring changes sign when a pair is
+// listed from its other atom after a neighbour list build (newton on keeps it).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -51,8 +53,8 @@ const std::string& packing_file() {
 
 // The shear run's scene (templates/in.run's pair line: eta_f = 0.1, h_min 0.001, h_cut
 // 0.05, k_n 1e4, k_t 7000) with the given granular coefficients, sheared at rate 1.
-void start_sheared(Lmp& l, const std::string& granular) {
-  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton off",
+void start_sheared(Lmp& l, const std::string& granular, const std::string& newton) {
+  l.cmds({"atom_style sphere", "comm_modify mode single vel yes", "newton " + newton,
           "read_data " + packing_file(),
           "pair_style hybrid/overlay granular lubricate/bmpoly 0.1 1 1 0.001 0.05 1 0",
           "pair_coeff * * granular " + granular, "pair_coeff * * lubricate/bmpoly",
@@ -65,14 +67,14 @@ TEST(RollingFriction, MuRollZeroIsGranularWithoutRollingBitForBit) {
   // granular still keeps the rolling spring (3 more history values) and evaluates it,
   // but with mu_roll = 0 the cap is 0: the spring is reset to -(gamma_roll / k_roll) v_r
   // (= 0 with gamma_roll = 0) and the rolling "force" scaled to 0 at every step, so the
-  // torque it adds is +-0 and nothing else changes. 500 sheared steps: loads, stress
-  // compared with ==.
+  // torque it adds is +-0 and nothing else changes (also under newton off: a zero spring
+  // has no sign to lose). 500 sheared steps: loads, stress compared with ==.
   const std::string base = "hooke 10000 0 tangential linear_history 7000 0 0.5";
   Loads loads[2];
   std::array<double, 6> virial[2];
   for (int k = 0; k < 2; k++) {
     Lmp l;
-    start_sheared(l, base + (k ? " rolling sds 7000 0 0" : ""));
+    start_sheared(l, base + (k ? " rolling sds 7000 0 0" : ""), "off");
     l.cmd("run 500");
     loads[k] = loads_of(l.lmp);
     auto* p = l.compute("p");
@@ -165,11 +167,51 @@ TEST(RollingFrictionTwoSpheres, SpinReversedUnloadsTheSpringFromTheCap) {
   EXPECT_NEAR(p.torque(1)[2], expected, kRel * cap);
 }
 
+// The pair listed from its other atom: created in the order (2, 1), so that local index
+// 0 is sphere 2; after 5 steps an atom sort (`atom_modify sort 1 1.0`, by spatial bin)
+// swaps the indices at the next neighbour list build, and the half list then holds the
+// pair from sphere 1's side. fix NEIGH_HISTORY hands the spring over with its default
+// factor -1 (right for the tangential spring, which changes sign with the side); the
+// rolling velocity R (w_i - w_j) x n does not (both factors change sign), so under newton
+// off the rolling spring comes back reversed: the torque jumps from -5 to +4 steps'
+// worth. Under newton on the handover keeps it (the torque goes on to 6, 7, 8 steps'
+// worth). A LAMMPS 29 Sep 2021 defect, not ours: rolling friction must run with newton
+// on. When Debian's LAMMPS fixes it, the newton off half of this test fails: then update
+// docs/physics.md ("Rolling friction").
+double torque_after_relisting(const std::string& newton, int steps_after) {
+  Lmp l;
+  l.cmds({"atom_style sphere", "atom_modify sort 0 0", "comm_modify mode single vel yes",
+          "newton " + newton, "boundary p p p", "region reg block 0 10 0 10 0 10 units box",
+          "create_box 2 reg", "create_atoms 1 single " + fmt(4 + kA1 + kA2 - kDelta) +
+          " 5 5 units box", "create_atoms 2 single 4 5 5 units box",
+          "set atom 1 diameter " + fmt(2 * kA1), "set atom 2 diameter " + fmt(2 * kA2),
+          "set group all density 1", "velocity all set 0 0 0",
+          "set atom 1 omega 0 0 " + fmt(kW), "pair_style granular",
+          "pair_coeff * * hooke " + fmt(kKn) + " 0 tangential linear_history 700 0 0 "
+          "rolling sds " + fmt(kKroll) + " 0 " + fmt(kMuRoll),
+          "timestep " + fmt(kDt), "run 5", "atom_modify sort 1 1.0",
+          "neigh_modify every 1 delay 0 check no", "run " + std::to_string(steps_after)});
+  EXPECT_EQ(l.lmp->atom->tag[0], 2) << "the sort did not swap the atoms";
+  for (int i = 0; i < l.lmp->atom->nlocal; i++)
+    if (l.lmp->atom->tag[i] == 1) return l.lmp->atom->torque[i][2];
+  return 0;
+}
+
+TEST(RollingFrictionTwoSpheres, ListedFromTheOtherSideKeepsTheSpringUnderNewtonOnOnly) {
+  // sphere 1 (radius 1.4) spins here, as in the tests above: torque on it -k_roll R^2 w m dt
+  const double step = kKroll * kR * kR * kW * kDt;
+  for (const int after : {1, 3}) {
+    EXPECT_NEAR(torque_after_relisting("on", after), -(5 + after) * step, kRel * 8 * step);
+    // newton off: the spring reversed at the handover, then grown for `after` steps
+    EXPECT_NEAR(torque_after_relisting("off", after), (5 - after) * step, kRel * 8 * step);
+  }
+}
+
 // ---- effect in a sheared packing ----------------------------------------------------
 
 double mean_stress(const std::string& granular) {
   Lmp l;
-  start_sheared(l, granular);
+  start_sheared(l, granular, "on");    // newton on: see ListedFromTheOtherSide below
   l.cmd("run 10000");    // strain 1: from the relaxed packing to steady shear
   l.cmd("fix avg all ave/time 100 1 100 v_s ave running");
   l.cmd("run 10000");    // the second unit of strain
@@ -177,10 +219,11 @@ double mean_stress(const std::string& granular) {
 }
 
 TEST(RollingFriction, RollingResistanceRaisesTheShearStress) {
-  // phi = 0.55, 200 spheres, rate 1, strain 2; tangential mu = 0.5 (with the seed's 0.1
-  // the difference was within the noise of one strain unit: 9.1, 9.8, 9.1 for mu_roll =
-  // 0, 0.1, 0.5). Mean sigma_xy over the second strain unit, measured 24.3 without and
-  // 47.6 with mu_roll = 0.5 (k_roll = k_t): more than 1.3x.
+  // phi = 0.55, 200 spheres, rate 1, strain 2, newton on; tangential mu = 0.5 (with the
+  // seed's 0.1 the difference was within the noise of one strain unit: 9.1, 9.8, 9.1 for
+  // mu_roll = 0, 0.1, 0.5, measured under newton off). Mean sigma_xy over the second
+  // strain unit, measured 24.35 without and 47.34 with mu_roll = 0.5 (k_roll = k_t):
+  // more than 1.3x.
   const std::string base = "hooke 10000 0 tangential linear_history 7000 0 0.5";
   const double without = mean_stress(base);
   const double with = mean_stress(base + " rolling sds 7000 0 0.5");
