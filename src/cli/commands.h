@@ -53,6 +53,7 @@ struct FlowCurveArgs {
   bool json = false;
   bool include_flagged = false;
   std::string normal_stress = "mean";  // P of rate points' Boyer fit: "mean" or "yy"
+  std::string law = "maron-pierce";    // thickening campaigns: the Wyart-Cates law
 };
 int flow_curve_command(const FlowCurveArgs& args);
 

@@ -1,5 +1,6 @@
 // `rheo-campaign flow-curve --db PATH [--campaign NAME] [--where COND] [--fit MODEL]
-// [--normal-stress mean|yy] [--plot FILE] [--csv FILE] [--json] [--include-flagged]`:
+// [--normal-stress mean|yy] [--law LAW] [--plot FILE] [--csv FILE] [--json]
+// [--include-flagged]`:
 // eta_r(phi) of the done points (replicas combined), a fit, its record in the database, the
 // table as CSV and figures. The selected points' control mode decides what that is
 // (docs/analysis.md, "Controlled runs"): rate as ever; pressure phi(J) and mu(J) with
@@ -10,7 +11,8 @@
 // pasted into it as one parenthesised condition on the `results` view. The store is opened
 // read-write only at the end, to record the fit (tables fits, fit_points); a database that
 // cannot be written gets a warning and no record. The report: analysis/flow_curve_report.h.
-// Protocol points (oscillatory, reversal, steps) are reported by protocol_flow_curve.h.
+// Protocol points (oscillatory, reversal, steps) are reported by protocol_flow_curve.h,
+// stress-activated friction points (shear thickening) by thickening_flow_curve.h.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -31,6 +33,7 @@
 #include "cli/commands.h"
 #include "cli/output_file.h"
 #include "cli/protocol_flow_curve.h"
+#include "cli/thickening_flow_curve.h"
 #include "common/input_error.h"
 #include "store/db_path.h"
 #include "store/flow_curve_selection.h"
@@ -225,6 +228,8 @@ int flow_curve_command(const FlowCurveArgs& args) {
     selection = select_flow_curve_runs(store, args.campaign, args.where);
     // Oscillatory, reversal and step campaigns get their own report (protocol_flow_curve.h).
     if (const auto status = protocol_flow_curve(args, store, selection)) return *status;
+    // Stress-activated friction gets the thickening report (thickening_flow_curve.h).
+    if (const auto status = thickening_flow_curve(args, store, selection)) return *status;
   }
   ControlMode mode = ControlMode::rate;
   try {

@@ -121,6 +121,10 @@ int main(int argc, char** argv) {
                        "P of the Boyer fit of fixed-volume points: mean (P = tr/3) or yy "
                        "(P_yy, as pressure-imposed points always are)")
       ->default_val("mean")->check(CLI::IsMember({"mean", "yy"}));
+  flow_cmd->add_option("--law", flow.law,
+                       "shear thickening campaigns: the Wyart-Cates law, maron-pierce (A "
+                       "fitted) or unit-amplitude (A = 1)")
+      ->default_val("maron-pierce")->check(CLI::IsMember({"maron-pierce", "unit-amplitude"}));
 
   SeriesArgs series;
   auto* series_cmd = app.add_subcommand("series", "eta_r against strain for one point");
