@@ -36,32 +36,21 @@ double local_thickening_slope(double phi, double s, const WyartCatesParameters& 
 DstStressRange dst_stress_range(double phi, const WyartCatesParameters& p) {
   DstStressRange r;
   if (!(p.phi_mu < p.phi_0) || !(phi > 0) || !(phi < p.phi_0)) return r;
-  const auto slope = [&](double ln_s) {
-    return local_thickening_slope(phi, std::exp(ln_s), p);
-  };
-  // ln s = ln s* - ln x / beta over ln x in [-36, 6], increasing s.
-  constexpr int kGrid = 421;
+  // The slope rises to its maximum (or to +infinity at the jamming stress) and falls after
+  // it: one crossing of 1 on each side, bracketed by the maximum and the ends of ln x in
+  // [-36, 6] (ln s = ln s* - ln x / beta), as max_thickening_slope scans.
+  const ThickeningSlope max = max_thickening_slope(phi, p);
+  if (!(max.slope >= 1) || !(max.stress > 0)) return r;
+  const auto slope = [&](double ln_s) { return local_thickening_slope(phi, std::exp(ln_s), p); };
   const double ln_s_lo = std::log(p.s_star) - 6 / p.beta;
   const double ln_s_hi = std::log(p.s_star) + 36 / p.beta;
-  const double step = (ln_s_hi - ln_s_lo) / (kGrid - 1);
-  bool inside = !(slope(ln_s_lo) < 1);
-  if (inside) r = {true, std::exp(ln_s_lo), kInf};
-  for (int k = 1; k < kGrid; ++k) {
-    const double a = ln_s_lo + (k - 1) * step, b = a + step;
-    const double current = slope(b);
-    if (!inside && !(current < 1)) {
-      if (!r.dst) r = {true, std::exp(crossing(slope, a, b)), kInf};
-      inside = true;
-    } else if (inside && current < 1) {
-      r.high = std::exp(crossing(slope, a, b));
-      inside = false;
-    }
-    if (inside && current == kInf) break;  // jammed from here on: high below
-  }
-  if (r.dst && phi > p.phi_mu) {
-    // The jamming stress, phi_J(s) = phi: f = (phi_0 - phi)/(phi_0 - phi_mu).
-    const double f = (p.phi_0 - phi) / (p.phi_0 - p.phi_mu);
-    r.high = p.s_star * std::pow(-std::log(f), -1.0 / p.beta);
+  const double ln_peak = std::log(max.stress);
+  r.dst = true;
+  r.low = slope(ln_s_lo) < 1 ? std::exp(crossing(slope, ln_s_lo, ln_peak)) : std::exp(ln_s_lo);
+  if (std::isinf(max.slope)) {
+    r.high = max.stress;  // the jamming stress: shear jammed above
+  } else {
+    r.high = slope(ln_s_hi) < 1 ? std::exp(crossing(slope, ln_peak, ln_s_hi)) : kInf;
   }
   return r;
 }

@@ -16,8 +16,8 @@ double local_thickening_slope(double phi, double s, const WyartCatesParameters& 
 // is (phi below phi_DST, or no thickening). high is the jamming stress where phi_J(s) =
 // phi when phi > phi_mu (beyond it the suspension is shear jammed, no steady flow), the
 // upper crossing of 1 below phi_mu, and +infinity when the slope stays >= 1 as s grows.
-// Crossings from a log-spaced scan of 421 stresses over ln x in [-36, 6] (as
-// max_thickening_slope's), refined by bisection to 1e-10 in ln s.
+// Crossings by bisection (to 1e-10 in ln s) on either side of max_thickening_slope's
+// maximum, within its range ln x in [-36, 6].
 struct DstStressRange {
   bool dst = false;
   double low = 0, high = 0;
