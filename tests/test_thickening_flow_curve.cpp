@@ -36,7 +36,7 @@ using analysis::WyartCatesParameters;
 
 // The synthetic campaign's physics: A, phi_0, phi_mu, s*, beta.
 const WyartCatesParameters kTruth{1.3, 0.64, 0.575, 1.0, 1.2};
-constexpr double kEtaF = 0.2, kOnset = 0.01;  // LAMMPS units
+constexpr double kEtaF = 0.2, kOnset = 0.01, kStress = 0.02;  // LAMMPS units
 const double kPhis[] = {0.45, 0.5, 0.54, 0.562, 0.572};
 
 double ln_eta(double phi, double s, const WyartCatesParameters& p) {
@@ -152,12 +152,14 @@ struct Synthetic {
   std::string friction_json;
 };
 
-// A stress-controlled critical_load point at the nominal s: the measured stress s (1 + 1 %
-// noise), eta_r of the law at s (3 % noise), the rate sigma/(eta_f eta_r) (3 %).
+// A stress-controlled point at the nominal s = stress_ratio: as a campaign sweeps it, at a
+// fixed imposed stress (fixed stress numbers), so sigma* = sigma_t/s varies. The measured
+// stress sigma_t (1 + 1 % noise), eta_r of the law at s (3 % noise), the rate
+// sigma/(eta_f eta_r) (3 %).
 Synthetic stress_point(double phi, double s, std::mt19937& rng, const std::string& model) {
   std::normal_distribution<double> z(0, 1);
   Synthetic p;
-  const double sigma_t = s * kOnset;
+  const double sigma_t = kStress, onset = sigma_t / s;
   const double sk_sigma = sigma_t / (kEtaF * analysis::kStiffnessRate);
   p.record.json = nlohmann::json{{"control", "stress"},   {"friction_model", model},
                                  {"phi", phi},            {"stress_ratio", s},
@@ -183,7 +185,7 @@ Synthetic stress_point(double phi, double s, std::mt19937& rng, const std::strin
   p.run.steady_state.n_retained = 5000;
   p.run.steady_state.n_effective = 100;
   const double f = analysis::wyart_cates_fraction_frictional(s, kTruth);
-  p.friction_json = nlohmann::json{{"model", model}, {"onset_stress", kOnset},
+  p.friction_json = nlohmann::json{{"model", model}, {"onset_stress", onset},
                                    {"frictional_fraction", f}}.dump();
   return p;
 }

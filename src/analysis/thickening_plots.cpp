@@ -72,9 +72,11 @@ std::vector<double> stress_grid(double lo, double hi, int n = 300) {
   return s;
 }
 
-std::string law_key(const WyartCatesFit& f) {
-  return fmt::format("Wyart–Cates: {{/:Italic φ}}_0 = {}, {{/:Italic φ}}_μ = {}, s* = {}, "
-                     "{{/:Italic β}} = {}",
+// The fitted parameters, a label in the lower right corner (a key that wide would be left
+// out by gnuplot).
+std::string law_label(const WyartCatesFit& f) {
+  return fmt::format("set label 1 \"{{/:Italic φ}}_0 = {}, {{/:Italic φ}}_μ = {}\\n"
+                     "s* = {}, {{/:Italic β}} = {}\" at graph 0.97, graph 0.12 right front\n",
                      format_with_error(f.value("phi_0"), f.error("phi_0")),
                      format_with_error(f.value("phi_mu"), f.error("phi_mu")),
                      format_with_error(f.value("s_star"), f.error("s_star")),
@@ -134,13 +136,17 @@ void plot_eta_against(const std::vector<ThickeningRow>& rows, const WyartCatesFi
     throw std::invalid_argument(std::string("no point with a positive, finite eta_r and ") +
                                 (rate ? "shear rate" : "stress") + " to plot");
   if (law)
-    add_clause(plot, fmt::format("keyentry with lines lw 2 lc rgb '{}' title \"{}\"", kGrey,
-                                 law_key(*law)));
+    add_clause(plot, fmt::format("keyentry with lines lw 2 lc rgb '{}' title 'fitted "
+                                 "Wyart–Cates law'", kGrey));
   std::string body = common_style(options);
   body += rate ? "set xlabel '{/:Italic γ̇η}_f/{/:Italic σ}* (measured)'\n"
                : "set xlabel '{/:Italic σ}_{xy}/{/:Italic σ}* (measured)'\n";
   body += "set ylabel '{/:Italic η}_r = {/:Italic σ}_{xy}/{/:Italic η}_f{/:Italic γ̇}' "
-          "offset 1,0\nset key top left\n" + log_axes() + plot + "\n";
+          "offset 1,0\n";
+  // Where the curves leave room: above the low-stress plateaus, left of the S-curves' tops.
+  body += rate ? "set key top right\n" : "set key top left\n";
+  body += log_axes() + (law ? law_label(*law) : "") +
+          plot + "\n";
   fig.render(body);
 }
 
@@ -231,9 +237,10 @@ void plot_thickening_state(const std::vector<ThickeningRow>& rows, const WyartCa
   const double pad = std::max(0.005, 0.05 * (phi_hi - phi_lo));
   std::string body = common_style(options);
   body += fmt::format("set xrange [{:.9g}:{:.9g}]\nset yrange [{:.9g}:{:.9g}]\n", phi_lo - pad,
-                      phi_hi + pad, s_lo / 3, s_hi * 3);
+                      phi_hi + pad, s_lo / 3, s_hi * 1e3);  // room for the key above the points
   body += "set xlabel '{/:Italic φ}'\nset ylabel '{/:Italic σ}_{xy}/{/:Italic σ}*' offset 1,0\n"
-          "set logscale y\nset format y '10^{%L}'\nset mytics 10\nset key top left\n" +
+          "set logscale y\nset format y '10^{%L}'\nset mytics 10\n"
+          "set key top left opaque box\n" +
           extra + plot + "\n";
   fig.render(body);
 }

@@ -142,7 +142,8 @@ std::string fit_text(const ThickeningReport& report) {
                        format_with_error(o.phi, o.phi_err),
                        std::isfinite(o.stress) ? format_with_error(o.stress, o.stress_err)
                                                : number_text(o.stress),
-                       o.message.empty() ? "" : " (" + o.message + ")");
+                       o.message.empty() || o.message == "converged" ? ""
+                                                                     : " (" + o.message + ")");
   } else {
     out += fmt::format("predicted DST onset: none{}\n",
                        o.message.empty() ? "" : ": " + o.message);
