@@ -190,6 +190,31 @@ Synthetic stress_point(double phi, double s, std::mt19937& rng, const std::strin
   return p;
 }
 
+// A rate-controlled repulsion point at rate_ratio r = eta_f gdot/sigma* (so sigma* = eta_f
+// gdot/r) measuring eta_r; no frictional fraction (repulsion stores none).
+Synthetic rate_point(double phi, double r, double eta) {
+  constexpr double kRate = 0.01;
+  Synthetic p;
+  p.record.json = nlohmann::json{{"friction_model", "repulsion"}, {"phi", phi},
+                                 {"rate_ratio", r}, {"stiffness_number", 1e-4}}.dump();
+  p.record.hash = fmt::format("q{:04d}{:08d}", static_cast<int>(std::lround(phi * 1000)),
+                              static_cast<long>(std::lround(r * 1e4)));
+  p.record.point.phi = phi;
+  p.record.point.a_over_L = 0.068;
+  p.record.settings.shear_rate = kRate;
+  p.record.settings.fluid_viscosity = kEtaF;
+  auto& q = p.run.quantities;
+  q.eta_r = {eta, 0.02 * eta};
+  q.shear_stress = {eta * kEtaF * kRate, 0.02 * eta * kEtaF * kRate};
+  q.shear_rate = {kRate, 0};
+  p.run.control.shear_rate = kRate;
+  p.run.steady_state.n_retained = 5000;
+  p.run.steady_state.n_effective = 100;
+  p.friction_json =
+      nlohmann::json{{"model", "repulsion"}, {"onset_stress", kEtaF * kRate / r}}.dump();
+  return p;
+}
+
 StressSeries two_samples() {
   StressSeries series;
   for (int k = 0; k < 2; ++k) {
@@ -249,6 +274,8 @@ class ThickeningCommand : public ::testing::Test {
     for (double phi : {0.45, 0.5, 0.55})
       for (double s : {1e-4, 2e-4, 5e-4}) below.push_back(stress_point(phi, s, rng, "repulsion"));
     store_campaign(store, "below", below);
+    store_campaign(store, "rep", {rate_point(0.5, 0.1, 20), rate_point(0.5, 1, 30),
+                                  rate_point(0.5, 10, 60)});
   }
   TempDir tmp;
   std::string db = tmp.file("t.db");
@@ -377,6 +404,36 @@ TEST_F(ThickeningCommand, FiguresAreWritten) {
     ASSERT_TRUE(fs::exists(path)) << name;
     EXPECT_GT(fs::file_size(path), 1000u) << name;
     EXPECT_NE(text.find(path.string()), std::string::npos) << name << " not reported";
+  }
+}
+
+TEST_F(ThickeningCommand, RateControlMeasuresTheStressAsEtaTimesTheRatio) {
+  if (!fs::exists(RHEO_BINARY)) GTEST_SKIP() << "build rheo-campaign first";
+  const std::string out = tmp.file("rep.json");
+  const std::string plot = tmp.file("rep.png");
+  const bool figures = analysis::gnuplot_available();
+  ASSERT_EQ(run(fmt::format("flow-curve --db '{}' --campaign rep --json{}", db,
+                            figures ? " --plot '" + plot + "'" : std::string()), out), 0)
+      << read(out + ".err");
+  const auto j = nlohmann::json::parse(read(out));
+  EXPECT_EQ(j["friction_model"], "repulsion");
+  ASSERT_EQ(j["rows"].size(), 3u);
+  const double ratios[] = {0.1, 1, 10}, etas[] = {20, 30, 60};
+  for (int k = 0; k < 3; ++k) {
+    const auto& r = j["rows"][k];
+    EXPECT_EQ(r["control"], "rate");
+    const double stress = etas[k] * ratios[k];  // eta_r x rate_ratio
+    EXPECT_NEAR(r["stress"]["mean"].get<double>(), stress, 1e-12 * stress);
+    EXPECT_NEAR(r["stress"]["std_error"].get<double>(), 0.02 * etas[k] * ratios[k], 1e-12);
+    EXPECT_NEAR(r["shear_rate"]["mean"].get<double>(), ratios[k], 1e-12 * ratios[k]);
+    EXPECT_TRUE(r["frictional_fraction"].is_null());
+  }
+  EXPECT_NEAR(j["summaries"][0]["thickening_ratio"]["mean"].get<double>(), 3, 1e-12);
+  EXPECT_FALSE(j["wyart_cates"]["converged"].get<bool>());  // one phi: refused, exit 0
+  if (figures) {
+    EXPECT_TRUE(j["files"].contains("plot_rate"));
+    EXPECT_FALSE(j["files"].contains("plot_friction"));  // no fraction: no such figure
+    EXPECT_FALSE(fs::exists(tmp / "rep_friction.png"));
   }
 }
 

@@ -194,7 +194,8 @@ ThickeningRow thickening_row(const FlowCurvePoint& point,
   if (rate) {
     r.shear_rate = {r.ratio, 0};
   } else if (std::isfinite(q.shear_rate.mean) && std::isfinite(row.eta_f)) {
-    r.shear_rate = {q.shear_rate.mean * row.eta_f / onset, q.shear_rate.std_error * row.eta_f / onset};
+    const double unit = row.eta_f / onset;  // gdot in sigma*/eta_f
+    r.shear_rate = {q.shear_rate.mean * unit, q.shear_rate.std_error * unit};
   } else {
     r.shear_rate = {r.stress.mean / q.eta_r.mean, kNaN};
   }
@@ -319,7 +320,8 @@ nlohmann::json thickening_json(const ThickeningReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const ThickeningRow& r : report.rows) {
     nlohmann::json left = nlohmann::json::array(), inflated = nlohmann::json::array();
-    for (const auto& l : r.left_out) left.push_back({{"point", l.point_hash}, {"reason", l.reason}});
+    for (const auto& l : r.left_out)
+      left.push_back({{"point", l.point_hash}, {"reason", l.reason}});
     for (const auto& i : r.inflated)
       inflated.push_back(
           {{"point", i.point_hash}, {"error_factor", number_json(i.factor)}, {"reason", i.reason}});
