@@ -68,6 +68,7 @@ bool is_generated_line(const std::string& name, const std::string& text) {
   if (name == "compress_commands") return text.empty() || std::regex_match(text, compress);
   if (name == "shear_fix_command") return is_shear_fix_command(text);
   if (name == "pair_commands") return is_pair_commands(text);
+  if (name == "newton") return text == "off" || text == "on";
   return false;
 }
 
@@ -114,6 +115,9 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"shear_rate", real(s.shear_rate)},
       {"shear_fix_command", shear_fix_command(s, point)},
       {"pair_commands", pair_commands(s)},
+      // granular's rolling spring is handed over with the wrong sign under newton off in
+      // this LAMMPS (docs/physics.md, "Rolling friction"): rolling scenes run newton on.
+      {"newton", s.rolling_friction > 0 ? "on" : "off"},
       {"create_timestep", real(s.create_timestep)},
       {"create_steps", integer(s.create_steps)},
       {"create_thermo_every", integer(s.create_thermo_every)},

@@ -179,6 +179,19 @@ std::optional<PointProblem> point_problem(const DimensionlessPoint& point) {
                           false, std::nullopt};
     }
   }
+  // An adhesive bond pulls its contact to an overlap F_a / k_n: beyond kMaxAdhesionOverlap
+  // a the contacts no longer stand for rigid particles.
+  if (point.adhesion_ratio > 0 &&
+      !(is_positive_normal(settings.adhesion_force) &&
+        settings.adhesion_force <= kMaxAdhesionOverlap * settings.k_n * settings.radius_small)) {
+    return PointProblem{"adhesion_ratio",
+                        fmt::format("gives an adhesive force F_a = {:.3g}, whose bond overlap "
+                                    "F_a / k_n = {:.3g} a is not a positive number <= {} a: "
+                                    "lower the ratio or the point's stress numbers",
+                                    settings.adhesion_force, settings.adhesion_force / settings.k_n,
+                                    kMaxAdhesionOverlap),
+                        false, std::nullopt};
+  }
   if (settings.friction_model == FrictionModel::critical_load &&
       !is_positive_normal(settings.critical_load)) {
     return PointProblem{point.control == ControlMode::stress ? "stress_ratio" : "rate_ratio",
@@ -349,6 +362,8 @@ std::optional<double> parameter_of(const DimensionlessPoint& p, const std::strin
   if (key == "stress_ratio") return p.stress_ratio;
   if (key == "rate_ratio") return p.rate_ratio;
   if (key == "repulsion_length") return p.repulsion_length;
+  if (key == "rolling_friction") return p.rolling_friction;
+  if (key == "adhesion_ratio") return p.adhesion_ratio;
   throw std::logic_error("parameter_of: no key " + key);
 }
 
@@ -516,6 +531,13 @@ void check_friction_keys(const CampaignSpec& spec, const DimensionlessPoint& poi
   if (activated && point.control == ControlMode::pressure) {
     throw InputError(source_field(spec, index, "friction_model"), model,
                      "runs under control \"rate\" or \"stress\", not \"pressure\"");
+  }
+  // granular/clm has no rolling model: the critical load acts on sliding only.
+  if (point.rolling_friction > 0 && point.friction_model == FrictionModel::critical_load) {
+    throw InputError(source_field(spec, index, "rolling_friction"),
+                     fmt::format("{}", point.rolling_friction),
+                     "is granular's rolling model; friction_model \"critical_load\" "
+                     "(pair granular/clm) has none: use \"constant\" or \"repulsion\"");
   }
   for (const char* key : {"stress_ratio", "rate_ratio"}) {
     const double value = parameter_of(point, key).value_or(0);

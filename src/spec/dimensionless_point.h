@@ -56,6 +56,9 @@ struct DimensionlessPoint {
   double stress_ratio = 0;      // stress control: sigma / sigma*
   double rate_ratio = 0;        // rate control: eta_f gamma_dot / sigma*
   double repulsion_length = 0;  // repulsion: Debye length lambda / a; 0 = the default
+  // Other contact physics (docs/spec.md, "Contact extras"); 0 = none.
+  double rolling_friction = 0;  // mu_roll of granular's rolling sds (k_roll = k_t)
+  double adhesion_ratio = 0;    // sigma_a / the point's stress, sigma_a = F_a / (6 pi a^2)
 };
 
 }  // namespace rheo

@@ -163,6 +163,15 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
         1, saturating_round(2 * kPi / (s.angular_frequency * s.timestep) /
                             kOscillationSamplesPerCycle));
 
+  // Adhesion against the point's own stress: the imposed one, or eta_f gamma_dot.
+  s.rolling_friction = point.rolling_friction;
+  if (point.adhesion_ratio > 0) {
+    const double reference =
+        point.control == ControlMode::stress ? s.target_stress : s.fluid_viscosity * s.shear_rate;
+    s.adhesion_force = kOnsetStressArea * a * a * point.adhesion_ratio * reference;
+    s.adhesion_range = kAdhesionRange * a;
+  }
+
   // The onset stress against the point's own stress scale (friction_model.h).
   s.friction_model = point.friction_model;
   if (point.friction_model != FrictionModel::constant) {

@@ -73,6 +73,12 @@ inline constexpr double kDefaultRepulsionLength = 0.02;
 // timestep resolves the contact spring, and the exponential stiffens e-fold per lambda of
 // overlap (yukawa/colloid continues it into the overlap).
 inline constexpr double kMaxRepulsionStiffness = 0.5;
+// Adhesion (pair cohesion, docs/physics.md): the pull F_a acts within this gap (units of
+// a): ten times h_min, inside h_cut, so it adds no neighbour reach; and F_a's scale
+// sigma_a = F_a / (kOnsetStressArea a^2), as sigma* is F's.
+inline constexpr double kAdhesionRange = 0.01;
+// The largest overlap an isolated adhesive bond may pull its contact to (F_a / k_n), in a.
+inline constexpr double kMaxAdhesionOverlap = 0.01;
 
 // The rate factor of step k (0-based) of a step program: 1, f, 1, f, ...
 inline double program_step_factor(std::int64_t k, double step_factor) {

@@ -76,6 +76,11 @@ struct LammpsSettings {
   double critical_load = 0;      // "critical_load": F_CL of pair granular/clm
   double repulsion_force = 0;    // "repulsion": F_0, the repulsion at contact
   double repulsion_length = 0;   // "repulsion": lambda (length units)
+  // Contact extras: rolling friction (needs newton on: docs/physics.md) and adhesion
+  // (pair cohesion: F_a within the gap adhesion_range); 0 when absent.
+  double rolling_friction = 0;
+  double adhesion_force = 0;
+  double adhesion_range = 0;
   std::int64_t seed_large = 0;    // create_atoms seed of type 1
   std::int64_t seed_small = 0;    // create_atoms seed of type 2
 };

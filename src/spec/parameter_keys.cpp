@@ -104,6 +104,10 @@ const std::vector<ParameterKey>& parameter_keys() {
        "fluid stress over the onset stress, eta_f gamma_dot / sigma*"},
       {"repulsion_length", K::real, false, 0, true, 1, false,
        "Debye length of the repulsion over the small radius, lambda / a"},
+      {"rolling_friction", K::real, false, 0, false, kInf, false,
+       "rolling friction coefficient mu_roll, 0 for none"},
+      {"adhesion_ratio", K::real, false, 0, false, kInf, false,
+       "adhesive stress F_a / (6 pi a^2) over the point's stress, 0 for none"},
   };
   return keys;
 }
@@ -255,6 +259,8 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "stress_ratio") point.stress_ratio = x;
   else if (key == "rate_ratio") point.rate_ratio = x;
   else if (key == "repulsion_length") point.repulsion_length = x;
+  else if (key == "rolling_friction") point.rolling_friction = x;
+  else if (key == "adhesion_ratio") point.adhesion_ratio = x;
   else throw std::logic_error("set_parameter: no key " + key);
 }
 

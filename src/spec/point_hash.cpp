@@ -71,6 +71,8 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   if (p.stress_ratio != 0) all["stress_ratio"] = canonical_real(p.stress_ratio);
   if (p.rate_ratio != 0) all["rate_ratio"] = canonical_real(p.rate_ratio);
   if (p.repulsion_length != 0) all["repulsion_length"] = canonical_real(p.repulsion_length);
+  if (p.rolling_friction != 0) all["rolling_friction"] = canonical_real(p.rolling_friction);
+  if (p.adhesion_ratio != 0) all["adhesion_ratio"] = canonical_real(p.adhesion_ratio);
   std::string text = "{";
   for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
@@ -128,6 +130,8 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   if (p.stress_ratio != 0) j["stress_ratio"] = p.stress_ratio;
   if (p.rate_ratio != 0) j["rate_ratio"] = p.rate_ratio;
   if (p.repulsion_length != 0) j["repulsion_length"] = p.repulsion_length;
+  if (p.rolling_friction != 0) j["rolling_friction"] = p.rolling_friction;
+  if (p.adhesion_ratio != 0) j["adhesion_ratio"] = p.adhesion_ratio;
   return j;
 }
 
