@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/input_error.h"
+#include "render/input_renderer.h"
 #include "render/pair_commands.h"
 #include "spec/campaign_spec.h"
 #include "spec/lammps_mapping.h"
@@ -151,6 +152,56 @@ TEST(SpecFriction, PairLinesPerModel) {
   for (const Json& spec : {rate_spec("repulsion"), rate_spec("critical_load"),
                            stress_spec("repulsion"), stress_spec("critical_load")})
     EXPECT_EQ(test::render_problem(base_of(spec)), "") << spec.dump();
+}
+
+}  // namespace
+}  // namespace rheo
+
+namespace rheo {
+namespace {
+
+// Contact extras (docs/spec.md, "Contact extras"): rolling friction and adhesion.
+TEST(SpecContactExtras, RollingAndAdhesionLines) {
+  Json j = Json::parse(R"({"name": "t", "base": {"a_over_L": 0.068, "stiffness_number": 1e-4,
+    "stokes_number": 0.1, "mu": 0.5, "phi": 0.5, "strain": 3, "rolling_friction": 0.2,
+    "adhesion_ratio": 2}})");
+  const DimensionlessPoint p = base_of(j);
+  const LammpsSettings s = map_to_lammps(p);
+  // F_a = 6 pi a^2 x ratio x eta_f gamma_dot, within 0.01 a.
+  EXPECT_DOUBLE_EQ(s.adhesion_force, 6 * kPi * 2 * s.fluid_viscosity * s.shear_rate);
+  EXPECT_DOUBLE_EQ(s.adhesion_range, kAdhesionRange);
+  const std::string lines = pair_commands(s);
+  EXPECT_TRUE(is_pair_commands(lines)) << lines;
+  EXPECT_NE(lines.find("1 0 cohesion 1\n"), std::string::npos) << lines;
+  EXPECT_NE(lines.find(" 0.5 rolling sds 7000 0 0.2\n"), std::string::npos) << lines;
+  EXPECT_NE(lines.find("pair_coeff * * cohesion " + fmt::format("{:.6g}", s.adhesion_force) +
+                       " 0.01"),
+            std::string::npos)
+      << lines;
+  EXPECT_EQ(template_values(s, p).at("newton"), "on");  // rolling: newton on (physics.md)
+  EXPECT_EQ(test::render_problem(p), "");
+  // Without them: the seed's lines and newton off.
+  j["base"].erase("rolling_friction");
+  j["base"].erase("adhesion_ratio");
+  const DimensionlessPoint plain = base_of(j);
+  EXPECT_EQ(template_values(map_to_lammps(plain), plain).at("newton"), "off");
+  EXPECT_EQ(pair_commands(map_to_lammps(plain)).find("cohesion"), std::string::npos);
+}
+
+TEST(SpecContactExtras, Refusals) {
+  Json j = stress_spec("critical_load");
+  j["base"]["rolling_friction"] = 0.1;
+  expect_error(j, "base.rolling_friction", "0.1", "has none");
+  j = stress_spec("constant");
+  j["base"].erase("stress_ratio");
+  j["base"]["adhesion_ratio"] = 1e4;  // F_a / k_n beyond 0.01 a
+  expect_error(j, "base.adhesion_ratio", "10000", "bond overlap");
+  j = stress_spec("constant");
+  j["base"].erase("stress_ratio");
+  j["base"]["adhesion_ratio"] = -1;
+  expect_error(j, "base.adhesion_ratio", "-1", "must be >= 0");
+  EXPECT_FALSE(is_pair_commands("pair_style hybrid/overlay granular lubricate/bmpoly 0.1 1 1 "
+                                "0.001 0.05 1 0 cohesion 1\npair_coeff * * cohesion 1 ${x}"));
 }
 
 }  // namespace
