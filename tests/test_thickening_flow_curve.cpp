@@ -354,7 +354,9 @@ TEST_F(ThickeningCommand, FitRecoversTheLawAndSummariesSeeTheSShape) {
       ++clear_s_shapes;
       EXPECT_TRUE(s["s_shaped"].get<bool>()) << "phi " << phi;
     }
-    if (deepest < 0) EXPECT_FALSE(s["s_shaped"].get<bool>()) << "phi " << phi;
+    if (deepest < 0) {
+      EXPECT_FALSE(s["s_shaped"].get<bool>()) << "phi " << phi;
+    }
     EXPECT_EQ(deepest > 0, phi > onset.phi) << "phi " << phi;  // the law turns above phi_DST
     const auto& slope = j["slopes"][k];
     EXPECT_EQ(slope["regime"], phi > onset.phi ? "DST" : "CST") << "phi " << phi;

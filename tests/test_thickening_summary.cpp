@@ -70,19 +70,20 @@ TEST(ThickeningSummary, DipBeyondTwoSigmaIsSShaped) {
       pts.push_back(point(0.56, s[k], s[k] / rate[k], 1, rate[k], err));
     return summarise_thickening(pts).by_phi.at(0);
   };
-  // Drops 0.010 (1 -> 3) and 0.005 (3 -> 10); with err 0.002 the combined error is 0.00283,
-  // so 0.010 > 2 x 0.00283 and 0.005 < 2 x 0.00283: only the first pair counts.
+  // The rate falls 0.010 (1 -> 3), 0.005 (3 -> 10), 0.015 (1 -> 10). err 0.002 (combined
+  // 0.00283): 1 -> 3 and 1 -> 10 count, 3 -> 10 alone would not; the range spans 1 to 10.
   const ThickeningSummary a = curve(0.002);
   EXPECT_TRUE(a.s_shaped);
   EXPECT_EQ(a.s_shape_stress_low, 1);
-  EXPECT_EQ(a.s_shape_stress_high, 3);
-  // err 0.001: both drops count, the range spans 1 to 10.
-  const ThickeningSummary b = curve(0.001);
+  EXPECT_EQ(a.s_shape_stress_high, 10);
+  // err 0.004 (combined 0.00566): no neighbour step counts, but 1 -> 10 does (0.015 > 0.0113):
+  // a turn spread over two steps is still a turn.
+  const ThickeningSummary b = curve(0.004);
   EXPECT_TRUE(b.s_shaped);
   EXPECT_EQ(b.s_shape_stress_low, 1);
   EXPECT_EQ(b.s_shape_stress_high, 10);
-  // err 0.004: 0.010 < 2 x 0.00566, noise.
-  EXPECT_FALSE(curve(0.004).s_shaped);
+  // err 0.008: 0.015 < 2 x 0.0113, noise.
+  EXPECT_FALSE(curve(0.008).s_shaped);
   // Replicas at one stress with different rates are not a decrease with the stress.
   std::vector<ThickeningPoint> replicas = {point(0.5, 1, 10, 1, 0.2, 0.001),
                                            point(0.5, 1, 20, 1, 0.05, 0.001)};

@@ -237,10 +237,10 @@ void plot_thickening_state(const std::vector<ThickeningRow>& rows, const WyartCa
   const double pad = std::max(0.005, 0.05 * (phi_hi - phi_lo));
   std::string body = common_style(options);
   body += fmt::format("set xrange [{:.9g}:{:.9g}]\nset yrange [{:.9g}:{:.9g}]\n", phi_lo - pad,
-                      phi_hi + pad, s_lo / 3, s_hi * 1e3);  // room for the key above the points
+                      phi_hi + pad, s_lo / 3, s_hi * 3);
   body += "set xlabel '{/:Italic φ}'\nset ylabel '{/:Italic σ}_{xy}/{/:Italic σ}*' offset 1,0\n"
           "set logscale y\nset format y '10^{%L}'\nset mytics 10\n"
-          "set key top left opaque box\n" +
+          "set key below maxrows 3\n" +  // six entries: below the plot, never over points
           extra + plot + "\n";
   fig.render(body);
 }

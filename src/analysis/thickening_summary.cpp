@@ -38,16 +38,27 @@ ThickeningSummary summarise_group(const std::vector<ThickeningPoint>& all,
     s.thickening_ratio_err = 0;
   }
   s.s_shape_stress_low = s.s_shape_stress_high = kNaN;
-  for (std::size_t k = 1; k < idx.size(); ++k) {
-    const ThickeningPoint& a = all[idx[k - 1]];
-    const ThickeningPoint& b = all[idx[k]];
-    if (!(b.stress > a.stress)) continue;  // replicas at one stress say nothing of dgamma/dsigma
-    const double drop = a.shear_rate - b.shear_rate;
-    const double err = std::hypot(a.shear_rate_err, b.shear_rate_err);
-    if (!(drop > 2 * err)) continue;  // NaN rates or errors never make an S
-    if (!s.s_shaped) s.s_shape_stress_low = a.stress;
-    s.s_shaped = true;
-    s.s_shape_stress_high = b.stress;
+  // Any higher stress that flows slower than a lower one, not only a stress-neighbour: a
+  // turn spread over several points (each step within its errors) is still a turn. Its
+  // range is the most significant such pair's: the rate's peak and trough, where the
+  // branch with dgamma/dsigma < 0 begins and ends.
+  double best = 0;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    for (std::size_t j = i + 1; j < idx.size(); ++j) {
+      const ThickeningPoint& a = all[idx[i]];
+      const ThickeningPoint& b = all[idx[j]];
+      if (!(b.stress > a.stress)) continue;  // replicas at one stress say nothing of dgamma/dsigma
+      const double drop = a.shear_rate - b.shear_rate;
+      const double err = std::hypot(a.shear_rate_err, b.shear_rate_err);
+      if (!(drop > 2 * err)) continue;  // NaN rates or errors never make an S
+      s.s_shaped = true;
+      const double significance = err > 0 ? drop / err : INFINITY;
+      if (significance > best || s.s_shape_stress_low != s.s_shape_stress_low) {
+        best = significance;
+        s.s_shape_stress_low = a.stress;
+        s.s_shape_stress_high = b.stress;
+      }
+    }
   }
   return s;
 }

@@ -32,9 +32,10 @@ struct ThickeningSummary {
   // fewer than two distinct stresses.
   double thickening_ratio = 0, thickening_ratio_err = 0;
   double frictional_fraction_low = 0, frictional_fraction_high = 0;
-  // S-shaped: between stress neighbours (strictly increasing stress) the rate falls by
-  // more than 2 combined standard errors, sqrt(err_i^2 + err_j^2). The range spans the
-  // lower stress of the first such pair to the upper stress of the last (NaN if none).
+  // S-shaped: for some stresses s_i < s_j (strictly: not replicas) the rate at s_j is below
+  // the rate at s_i by more than 2 combined standard errors, sqrt(err_i^2 + err_j^2). The
+  // range is the most significant such pair (drop / error): the rate's peak and trough
+  // (NaN if none).
   bool s_shaped = false;
   double s_shape_stress_low = 0, s_shape_stress_high = 0;
 };
