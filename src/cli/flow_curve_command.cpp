@@ -5,7 +5,8 @@
 // table as CSV and figures. The selected points' control mode decides what that is
 // (docs/analysis.md, "Controlled runs"): rate as ever; pressure phi(J) and mu(J) with
 // Boyer's laws fitted to them (--fit ignored, P = P_yy); stress eta_r against the measured
-// stress and rate, no fit. Points of different modes are refused (exit 2).
+// stress and rate, fitted as rate points are when they share one imposed stress (not with
+// Boyer's laws). Points of different modes are refused (exit 2).
 //
 // The runs are read on the read-only query path (store/flow_curve_selection.h); --where is
 // pasted into it as one parenthesised condition on the `results` view. The store is opened
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -85,7 +87,14 @@ std::vector<FlowCurveFit> run_fits(const std::vector<FlowCurveRow>& rows,
                                    analysis::BoyerFit* boyer) {
   std::vector<FlowCurveFit> fits;
   const analysis::NormalStress normal = normal_stress(args, mode);
-  if (mode == ControlMode::stress) return fits;  // eta_r(sigma), eta_r(gdot): no model fitted
+  if (mode == ControlMode::stress) {
+    // eta_r(phi) at one imposed stress is a flow curve, fitted as at an imposed rate; over
+    // several stresses (eta_r(sigma), eta_r(gdot)) a law of phi alone would mix in the
+    // stress dependence: no fit, nor Boyer's (its J and mu rest on an imposed rate).
+    std::set<double> targets;
+    for (const auto& row : rows) targets.insert(row.target);
+    if (targets.size() != 1 || args.fit == "boyer") return fits;
+  }
   if (mode == ControlMode::pressure) {
     *boyer = analysis::fit_boyer_imposed_pressure(
         analysis::phi_of_j_fit_data(rows, args.include_flagged),
