@@ -11,6 +11,7 @@
 #include "analysis/point_keys.h"
 #include "analysis/protocol_plots.h"
 #include "analysis/protocol_report.h"
+#include "cli/selection_option.h"
 #include "common/input_error.h"
 #include "store/protocol_runs.h"
 
@@ -38,22 +39,11 @@ std::vector<std::string> protocol_warnings(const FlowCurveSelection& selection) 
   return warnings;
 }
 
-std::string selection_field(const FlowCurveArgs& args) {
-  return args.campaign.empty() ? "--where" : "--campaign";
-}
-std::string selection_value(const FlowCurveArgs& args) {
-  return args.campaign.empty() ? args.where : args.campaign;
-}
-
 }  // namespace
 
 std::optional<int> protocol_flow_curve(const FlowCurveArgs& args, const ResultsStore& store,
                                        const FlowCurveSelection& selection) {
-  std::vector<std::string> hashes;
-  std::set<std::string> seen;
-  for (const auto& run : selection.runs)
-    if (seen.insert(run.point_hash).second) hashes.push_back(run.point_hash);
-  const auto stored = stored_protocol_runs(store, hashes);
+  const auto stored = stored_protocol_runs(store, selected_point_hashes(selection));
 
   std::set<std::string> protocols;
   for (const auto& [hash, run] : stored)
@@ -73,7 +63,7 @@ std::optional<int> protocol_flow_curve(const FlowCurveArgs& args, const ResultsS
     throw InputError("--csv", args.csv, "no CSV table for protocol campaigns (use --json)");
 
   std::vector<ProtocolRun> runs;
-  seen.clear();
+  std::set<std::string> seen;
   for (const auto& r : selection.runs) {
     if (!seen.insert(r.point_hash).second) continue;
     const auto it = stored.find(r.point_hash);

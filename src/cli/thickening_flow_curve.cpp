@@ -12,6 +12,7 @@
 #include "analysis/thickening_plots.h"
 #include "analysis/thickening_report.h"
 #include "cli/output_file.h"
+#include "cli/selection_option.h"
 #include "common/input_error.h"
 #include "store/thickening_runs.h"
 
@@ -19,13 +20,6 @@ namespace rheo::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string selection_field(const FlowCurveArgs& args) {
-  return args.campaign.empty() ? "--where" : "--campaign";
-}
-std::string selection_value(const FlowCurveArgs& args) {
-  return args.campaign.empty() ? args.where : args.campaign;
-}
 
 // A thickening campaign varies phi and sigma/sigma* (and with it, the control mode's own
 // ratio key); anything else differing is worth a warning.
@@ -92,11 +86,7 @@ std::string write_figures(const FlowCurveArgs& args, analysis::ThickeningReport*
 
 std::optional<int> thickening_flow_curve(const FlowCurveArgs& args, const ResultsStore& store,
                                          const FlowCurveSelection& selection) {
-  std::vector<std::string> hashes;
-  std::set<std::string> seen;
-  for (const auto& run : selection.runs)
-    if (seen.insert(run.point_hash).second) hashes.push_back(run.point_hash);
-  const auto stored = stored_friction(store, hashes);
+  const auto stored = stored_friction(store, selected_point_hashes(selection));
 
   std::set<std::string> models;
   for (const auto& [hash, f] : stored) models.insert(f.model);

@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -133,6 +134,14 @@ FlowCurveSelection select_flow_curve_runs(const ResultsStore& store, const std::
       "ORDER BY r.phi, r.point_hash");
   for (const auto& row : rows.rows) s.runs.push_back(stored_run(row, &s.curve_key_of));
   return s;
+}
+
+std::vector<std::string> selected_point_hashes(const FlowCurveSelection& selection) {
+  std::vector<std::string> hashes;
+  std::set<std::string> seen;
+  for (const auto& run : selection.runs)
+    if (seen.insert(run.point_hash).second) hashes.push_back(run.point_hash);
+  return hashes;
 }
 
 }  // namespace rheo

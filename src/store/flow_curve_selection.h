@@ -25,4 +25,7 @@ struct FlowCurveSelection {
 FlowCurveSelection select_flow_curve_runs(const ResultsStore& store, const std::string& campaign,
                                           const std::string& where);
 
+// The distinct point hashes of the selection's runs, in their order.
+std::vector<std::string> selected_point_hashes(const FlowCurveSelection& selection);
+
 }  // namespace rheo

@@ -24,6 +24,7 @@
 #include "lammps.h"
 #include "lammps/control_law.h"
 #include "lammps/register_styles.h"
+#include "lammps_box_state.h"
 #include "lammps_test_instance.h"
 #include "modify.h"
 #include "update.h"
@@ -63,42 +64,10 @@ void start_scene(Lmp& l) {
   l.cmds(kScene);
 }
 
-// Everything a box fix can change: the box, its rates, the atoms' state by id.
-struct State {
-  std::vector<double> box;    // boxlo, boxhi, xy, xz, yz, h_rate, h_ratelo
-  std::map<int, std::array<double, 9>> atoms;    // x, v, omega
-};
-State state_of(LAMMPS* lmp) {
-  State s;
-  auto* d = lmp->domain;
-  for (int k = 0; k < 3; k++) s.box.push_back(d->boxlo[k]);
-  for (int k = 0; k < 3; k++) s.box.push_back(d->boxhi[k]);
-  s.box.insert(s.box.end(), {d->xy, d->xz, d->yz});
-  for (int k = 0; k < 6; k++) s.box.push_back(d->h_rate[k]);
-  for (int k = 0; k < 3; k++) s.box.push_back(d->h_ratelo[k]);
-  auto* a = lmp->atom;
-  for (int i = 0; i < a->nlocal; i++)
-    s.atoms[a->tag[i]] = {a->x[i][0], a->x[i][1], a->x[i][2], a->v[i][0], a->v[i][1],
-                          a->v[i][2], a->omega[i][0], a->omega[i][1], a->omega[i][2]};
-  return s;
-}
-// Largest difference relative to the largest magnitude of its kind (box lengths, rates,
-// positions, velocities, spins).
-double max_relative_difference(const State& a, const State& b) {
-  double m = 0;
-  for (size_t k = 0; k < a.box.size(); k++)
-    m = std::max(m, std::abs(a.box[k] - b.box[k]) / std::max(1.0, std::abs(a.box[k])));
-  for (int group = 0; group < 3; group++) {
-    double scale = 0, diff = 0;
-    for (const auto& [id, v] : a.atoms)
-      for (int k = 3 * group; k < 3 * group + 3; k++) {
-        scale = std::max(scale, std::abs(v[k]));
-        diff = std::max(diff, std::abs(v[k] - b.atoms.at(id)[k]));
-      }
-    m = std::max(m, diff / scale);
-  }
-  return m;
-}
+// Everything a box fix can change (lammps_box_state.h).
+using State = rheo::test::BoxState;
+State state_of(LAMMPS* lmp) { return rheo::test::box_state_of(lmp); }
+using rheo::test::max_relative_difference;
 
 TEST(FixRheoControl, ConstantRateIsFixDeformBitForBit) {
   // 2000 steps at rate 0.5 from xy = 0.457 L_x: strain 0.1, so the tilt passes 0.5 L_x
