@@ -213,7 +213,7 @@ TEST(ProtocolAnalysis, StepMeansAndTransients) {
   for (int k = 0; k < 4; ++k) {
     SCOPED_TRACE(k);
     const RateStep& s = steps[k];
-    EXPECT_DOUBLE_EQ(s.rate, k % 2 ? 0.4 : 0.1);
+    EXPECT_NEAR(s.rate, k % 2 ? 0.4 : 0.1, 1e-12);  // the mean of the logged rates
     EXPECT_DOUBLE_EQ(s.start_strain, 2.0 * k);
     EXPECT_TRUE(s.complete);
     EXPECT_EQ(s.n_samples, k % 2 ? 100u : 400u);
@@ -233,6 +233,41 @@ TEST(ProtocolAnalysis, StepMeansAndTransients) {
   ASSERT_TRUE(main);
   EXPECT_NEAR(main->mean, 10, 1e-3);
   EXPECT_EQ(protocol_json(a)["steps"].size(), 4u);
+}
+
+// Steps of the imposed stress: the rate is an output, so each step's duration is unknown to
+// the schedule; the logged strain splits them. Nominal rate 0.1 (the controller's start),
+// held rates 0.05 and 0.3: by time the steps would fall at t = 20, 25, ... instead of 40,
+// 46.7, ...
+TEST(ProtocolAnalysis, StressStepsAreSplitByTheLoggedStrain) {
+  ProtocolDescription d;
+  d.protocol = ShearProtocol::steps;
+  d.shear_rate = 0.1;
+  d.step_factor = 4;
+  d.step_strain = 2;
+  d.strain = 6;
+  const double held[] = {0.05, 0.3, 0.05}, ends[] = {8, 20, 8}, dt = 0.05;
+  StressSeries series;
+  double t = 0, strain = 0;
+  for (int k = 0; k < 3; ++k) {
+    const int n = static_cast<int>(std::lround(d.step_strain / (held[k] * dt)));
+    for (int i = 1; i <= n; ++i) {
+      t += dt;
+      strain = k * d.step_strain + held[k] * dt * i;
+      series.samples.push_back(sample(t, kEtaF * held[k] * ends[k], strain, held[k]));
+    }
+  }
+  const ProtocolAnalysis a = analyse_protocol(series, d, kEtaF);
+  ASSERT_TRUE(a.ok()) << a.error;
+  const auto& steps = a.steps->steps;
+  ASSERT_EQ(steps.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(steps[k].n_samples, static_cast<std::size_t>(std::lround(2 / (held[k] * dt))));
+    EXPECT_NEAR(steps[k].end.mean, ends[k], 1e-12);
+    EXPECT_NEAR(steps[k].rate, held[k], 1e-12);  // the measured rate, not the schedule's
+    EXPECT_TRUE(steps[k].complete);
+  }
 }
 
 TEST(ProtocolAnalysis, DescriptionFromStoredPointJson) {

@@ -48,9 +48,12 @@ std::string analyse_oscillatory(const StressSeries& series, const ProtocolDescri
   return {};
 }
 
-// Steps: the step k runs at rate R f_k (f_k = 1, f, 1, ...) for step_strain of path strain,
-// so it lasts step_strain / (R |f_k|). A sample at a step's end time belongs to that step
-// (it is the state after the rate acted up to then).
+// Steps: the step k holds f_k = 1, f, 1, ... times the point's rate (or stress) for
+// step_strain of path strain. A run that logged the fix's strain (every stored run does)
+// is split by that strain: right under imposed stress too, where the rate, hence each
+// step's duration, is an output. Without it, step k at rate R f_k lasts
+// step_strain / (R |f_k|). A sample at a step's end belongs to that step (it is the state
+// after the step acted up to then).
 std::string analyse_steps(const StressSeries& series, const ProtocolDescription& d,
                           double eta_f, const ProtocolOptions& o, ProtocolAnalysis& a) {
   if (!positive(d.shear_rate))
@@ -59,29 +62,45 @@ std::string analyse_steps(const StressSeries& series, const ProtocolDescription&
     return fmt::format("step strain must be positive ({})", d.step_strain);
   if (!std::isfinite(d.step_factor) || d.step_factor == 0)
     return fmt::format("step factor must be finite and non-zero ({})", d.step_factor);
+  bool logged_strain = true;
+  for (const auto& s : series.samples) logged_strain = logged_strain && std::isfinite(s.strain);
   StepsResult result;
-  const double end_time = series.samples.back().time;
+  const StressSample& last = series.samples.back();
   std::size_t i = 0;
   double start_time = 0;
   for (int k = 0; i < series.samples.size(); ++k) {
     const double factor = k % 2 ? d.step_factor : 1.0;
     const double rate = d.shear_rate * factor;
-    const double duration = d.step_strain / std::abs(rate);
-    const double stop_time = start_time + duration;
-    const double tolerance = 1e-9 * stop_time;
+    const double stop_time = start_time + d.step_strain / std::abs(rate);
+    const double stop_strain = (k + 1) * d.step_strain;
+    const double tolerance = 1e-9 * (logged_strain ? stop_strain : stop_time);
+    // How far into the step a sample is, in path strain, and whether it is past its end.
+    const auto into = [&](const StressSample& s) {
+      return logged_strain ? s.strain - k * d.step_strain : std::abs(rate) * (s.time - start_time);
+    };
+    const auto past = [&](const StressSample& s) {
+      return logged_strain ? s.strain > stop_strain + tolerance : s.time > stop_time + tolerance;
+    };
     RateStep step;
     step.index = k;
     step.rate = rate;
     step.start_strain = k * d.step_strain;
-    step.complete = end_time >= stop_time - tolerance;
+    step.complete = logged_strain ? last.strain >= stop_strain - tolerance
+                                  : last.time >= stop_time - tolerance;
     std::vector<double> late;
-    for (; i < series.samples.size() && series.samples[i].time <= stop_time + tolerance; ++i) {
+    double measured_rate = 0;
+    for (; i < series.samples.size() && !past(series.samples[i]); ++i) {
       const StressSample& s = series.samples[i];
       const double gdot = std::isfinite(s.shear_rate) && s.shear_rate != 0 ? s.shear_rate : rate;
       const double eta = -s.pressure[3] / (eta_f * gdot);
       if (step.n_samples++ == 0) step.initial_eta_r = eta;
-      if (std::abs(rate) * (s.time - start_time) >= d.step_strain / 2) late.push_back(eta);
+      if (into(s) >= d.step_strain / 2) {
+        late.push_back(eta);
+        measured_rate += gdot;
+      }
     }
+    // The rate the step held: measured (an output under imposed stress), else the imposed one.
+    if (!late.empty()) step.rate = measured_rate / static_cast<double>(late.size());
     if (step.n_samples > 0) {
       step.end = autocorrelated_mean(late, o.steady.window_factor);
       step.transient = step.initial_eta_r - step.end.mean;

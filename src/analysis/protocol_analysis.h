@@ -77,7 +77,7 @@ struct ReversalResult {
 // One step of a rate-step program.
 struct RateStep {
   int index = 0;            // 0, 1, ...: rates R, f R, R, ...
-  double rate = 0;          // the imposed rate of the step
+  double rate = 0;          // the mean rate over its second half (imposed, or measured)
   double start_strain = 0;  // path strain (integral of |gdot|) at its start
   std::size_t n_samples = 0;
   double initial_eta_r = 0;  // the step's first sample: just after the switch
