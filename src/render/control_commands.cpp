@@ -31,14 +31,10 @@ std::string program_keyword(const LammpsSettings& s, const DimensionlessPoint& p
   if (s.protocol == ShearProtocol::reversal)
     return fmt::format(" steps 2 1 {} -1 {}", real(point.reversal_strain), real(point.strain));
   if (s.protocol != ShearProtocol::steps) return "";
-  const std::int64_t n = program_step_count(point);
-  std::string text = fmt::format(" steps {}", n);
-  double left = point.strain;
-  for (std::int64_t k = 0; k < n; ++k) {
-    const double g = k + 1 < n ? point.step_strain : left;
-    text += fmt::format(" {} {}", real(program_step_factor(k, point.step_factor)), real(g));
-    left -= point.step_strain;
-  }
+  const auto steps = program_steps(point);
+  std::string text = fmt::format(" steps {}", steps.size());
+  for (const ProgramStep& step : steps)
+    text += fmt::format(" {} {}", real(step.factor), real(step.strain));
   return text;
 }
 

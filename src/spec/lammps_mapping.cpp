@@ -30,6 +30,16 @@ std::int64_t program_step_count(const DimensionlessPoint& point) {
       1, static_cast<std::int64_t>(std::ceil(point.strain / point.step_strain - 1e-9)));
 }
 
+std::vector<ProgramStep> program_steps(const DimensionlessPoint& point) {
+  const std::int64_t n = program_step_count(point);
+  std::vector<ProgramStep> steps;
+  for (std::int64_t k = 0; k < n; ++k)
+    steps.push_back({k % 2 == 0 ? 1.0 : point.step_factor,
+                     k + 1 < n ? point.step_strain
+                               : point.strain - static_cast<double>(n - 1) * point.step_strain});
+  return steps;
+}
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   LammpsSettings s;  // a, rho, k_n keep their seed values
   const double a = s.radius_small;
@@ -140,12 +150,9 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
     s.run_steps = saturating_round(point.cycles * period_steps);
   } else if (point.protocol == ShearProtocol::steps && point.control == ControlMode::rate) {
     // Each step's strain at its own rate.
-    double steps = 0, left = point.strain;
-    for (std::int64_t k = 0; left > 0 && k < program_step_count(point); ++k) {
-      const double g = std::min(left, point.step_strain);
-      steps += g / (program_step_factor(k, point.step_factor) * strain_per_step);
-      left -= g;
-    }
+    double steps = 0;
+    for (const ProgramStep& step : program_steps(point))
+      steps += step.strain / (step.factor * strain_per_step);
     s.run_steps = saturating_round(steps);
   }
   if (point.protocol == ShearProtocol::steps) fastest = std::max(1.0, point.step_factor);

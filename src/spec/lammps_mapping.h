@@ -2,6 +2,8 @@
 // Dimensionless point -> LAMMPS quantities, in the seed's units (a = 1, rho = 1,
 // k_n = 1e4). Pure: no I/O, no validation (the spec parser validates every point it
 // produces, including the checks that need these settings). Formulas: docs/spec.md.
+#include <vector>
+
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
 
@@ -80,12 +82,15 @@ inline constexpr double kAdhesionRange = 0.01;
 // The largest overlap an isolated adhesive bond may pull its contact to (F_a / k_n), in a.
 inline constexpr double kMaxAdhesionOverlap = 0.01;
 
-// The rate factor of step k (0-based) of a step program: 1, f, 1, f, ...
-inline double program_step_factor(std::int64_t k, double step_factor) {
-  return k % 2 == 0 ? 1.0 : step_factor;
-}
 // Number of steps of a step program: the last may be shorter than step_strain.
 std::int64_t program_step_count(const DimensionlessPoint& point);
+// The steps of a step program, as run and as rendered: rate (or stress) factors 1, f, 1,
+// f, ..., each held for step_strain, the last for what remains of `strain`.
+struct ProgramStep {
+  double factor = 1;
+  double strain = 0;
+};
+std::vector<ProgramStep> program_steps(const DimensionlessPoint& point);
 
 LammpsSettings map_to_lammps(const DimensionlessPoint& point);
 
