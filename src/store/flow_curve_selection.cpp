@@ -12,18 +12,13 @@
 #include "analysis/point_keys.h"
 #include "analysis/quality_flags.h"
 #include "common/input_error.h"
+#include "store/sql_literal.h"
 #include "store/where_condition.h"
 
 namespace rheo {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string sql_quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
-  return quoted + "'";
-}
 
 // The message of an InputError without its "field = value: " prefix.
 std::string bare_message(const InputError& e) {

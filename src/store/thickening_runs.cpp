@@ -2,15 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "store/sql_literal.h"
+
 namespace rheo {
 namespace {
-
-// A SQL string literal: hashes come from the store, but are quoted all the same.
-std::string quoted_hash(const std::string& hash) {
-  std::string quoted = "'";
-  for (char c : hash) quoted += (c == '\'' ? std::string("''") : std::string(1, c));
-  return quoted + "'";
-}
 
 double number_or_nan(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
@@ -44,14 +39,13 @@ std::map<std::string, StoredFriction> stored_friction(const ResultsStore& store,
                                                       const std::vector<std::string>& hashes) {
   std::map<std::string, StoredFriction> friction;
   if (hashes.empty()) return friction;
-  std::string list;
-  for (const auto& h : hashes) list += (list.empty() ? "" : ", ") + quoted_hash(h);
-  // The latest done run of each point (a point has at most one; the max is a guard).
+  // The latest done run of each point (a point has at most one; the max is a guard). The
+  // hashes come from the store, but are quoted all the same.
   const auto result = store.query(
       "SELECT p.point_hash, p.point_json, pr.analysis_json FROM points p "
       "JOIN point_results pr ON pr.run_id = (SELECT max(r.id) FROM runs r "
       "WHERE r.point_hash = p.point_hash AND r.status = 'done') "
-      "WHERE p.point_hash IN (" + list + ")");
+      "WHERE p.point_hash IN (" + sql_quoted_list(hashes) + ")");
   for (const auto& row : result.rows)
     friction[text_value(row[0]).value_or("")] = friction_from_json(
         text_value(row[1]).value_or("{}"), text_value(row[2]).value_or("{}"));
