@@ -9,6 +9,7 @@
 #include "analysis/analysis_record.h"
 #include "analysis/quality_flags.h"
 #include "analysis/stiffness_numbers.h"
+#include "analysis/text_table.h"
 #include "analysis/value_format.h"
 
 namespace rheo::analysis {
@@ -35,29 +36,6 @@ std::string with_error(const MeanWithError& v, int digits = 4) {
   return format_with_error(v.mean, v.std_error, digits);
 }
 
-std::string aligned(const std::vector<std::vector<std::string>>& table,
-                    const std::vector<bool>& left) {
-  std::vector<std::size_t> width(table.front().size(), 0);
-  // Display width: count UTF-8 code points, not bytes ("±").
-  const auto length = [](const std::string& s) {
-    return static_cast<std::size_t>(
-        std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xc0) != 0x80; }));
-  };
-  for (const auto& row : table)
-    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], length(row[c]));
-  std::string out;
-  for (const auto& row : table) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(width[c] - length(row[c]), ' ');
-      line += (c ? "  " : "") + (left[c] ? row[c] + pad : pad + row[c]);
-    }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + "\n";
-  }
-  return out;
-}
-
 std::string replicas_text(const FlowCurvePoint& p) {
   return p.left_out.empty() ? std::to_string(p.row.n_replicas)
                             : fmt::format("{} of {}", p.row.n_replicas, p.point_hashes.size());
@@ -74,7 +52,7 @@ std::string pressure_rows_table(const std::vector<FlowCurvePoint>& points) {
                      with_error(q.pressure_yy), replicas_text(p), flags.empty() ? "-" : flags,
                      p.row.point});
   }
-  return aligned(table, {false, false, false, false, false, false, false, true, true});
+  return aligned_columns(table, {false, false, false, false, false, false, false, true, true});
 }
 
 std::string stress_rows_table(const std::vector<FlowCurvePoint>& points) {
@@ -91,8 +69,8 @@ std::string stress_rows_table(const std::vector<FlowCurvePoint>& points) {
                      with_error(q.pressure_yy), replicas_text(p), flags.empty() ? "-" : flags,
                      p.row.point});
   }
-  return aligned(table, {false, false, false, false, false, false, false, false, false, false,
-                         true, true});
+  return aligned_columns(table, {false, false, false, false, false, false, false, false, false,
+                                 false, true, true});
 }
 
 std::string rows_table(const std::vector<FlowCurvePoint>& points) {
@@ -114,7 +92,8 @@ std::string rows_table(const std::vector<FlowCurvePoint>& points) {
                      with_error(q.pressure), replicas, flags.empty() ? "-" : flags,
                      p.row.point});
   }
-  return aligned(table, {false, false, false, false, false, false, false, false, true, true});
+  return aligned_columns(table,
+                         {false, false, false, false, false, false, false, false, true, true});
 }
 
 // Under the table: which replicas a row left out or took with an inflated error, and what

@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_record.h"
 #include "analysis/stiffness_numbers.h"
+#include "analysis/text_table.h"
 #include "analysis/value_format.h"
 
 namespace rheo::analysis {
@@ -27,29 +28,6 @@ std::string number_text(double x) {
   if (std::isnan(x)) return "-";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   return fmt::format("{:.4g}", x);
-}
-
-// Columns padded to their widest cell (UTF-8 code points, for "±"); left-aligned where asked.
-std::string aligned(const std::vector<std::vector<std::string>>& table,
-                    const std::vector<bool>& left, const std::string& indent) {
-  std::vector<std::size_t> width(table.front().size(), 0);
-  const auto length = [](const std::string& s) {
-    return static_cast<std::size_t>(
-        std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xc0) != 0x80; }));
-  };
-  for (const auto& row : table)
-    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], length(row[c]));
-  std::string out;
-  for (const auto& row : table) {
-    std::string line = indent;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(width[c] - length(row[c]), ' ');
-      line += (c ? "  " : "") + (left[c] ? row[c] + pad : pad + row[c]);
-    }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + "\n";
-  }
-  return out;
 }
 
 // The point's own stress scale over its ratio: sigma_t/stress_ratio or eta_f gdot/rate_ratio.
@@ -154,7 +132,7 @@ std::string fit_text(const ThickeningReport& report) {
   for (const PhiSlope& s : report.slopes)
     table.push_back({fmt::format("{:.4g}", s.phi), number_text(s.max_slope.slope),
                      number_text(s.max_slope.stress), regime(s.max_slope), dst_range_text(s)});
-  out += aligned(table, {false, false, false, true, true}, "  ");
+  out += aligned_columns(table, {false, false, false, true, true}, "  ");
   return out;
 }
 
@@ -290,7 +268,8 @@ std::string thickening_text(const ThickeningReport& report) {
       biased = biased || r.flags.count(QualityFlag::kNoPlateau);
       uncertain = uncertain || r.flags.count(QualityFlag::kErrorUncertain);
     }
-    out += aligned(table, {true, false, false, false, false, false, false, true, true}, "  ");
+    out += aligned_columns(table, {true, false, false, false, false, false, false, true, true},
+                           "  ");
     out += summary_text(s);
   }
   out += "\n";
