@@ -127,6 +127,15 @@ const char* output_quantity(ControlMode mode) {
 
 }  // namespace
 
+nlohmann::json contacts_json(std::optional<double> mean_overlap_over_a,
+                             std::optional<double> contact_number) {
+  const auto optional_json = [](const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  return {{"mean_overlap_over_a", optional_json(mean_overlap_over_a)},
+          {"contact_number", optional_json(contact_number)}};
+}
+
 nlohmann::json mean_with_error_json(const MeanWithError& v) {
   return {{"mean", finite_or_null(v.mean)}, {"std_error", finite_or_null(v.std_error)}};
 }
@@ -150,11 +159,7 @@ std::string analysis_record_json(const RunRheology& run,
     out["std_error"] = finite_or_null(run.output_steady_state.std_error);
     record["output_steady_state"] = out;
   }
-  auto optional_json = [](const std::optional<double>& v) {
-    return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
-  };
-  record["contacts"] = {{"mean_overlap_over_a", optional_json(mean_overlap_over_a)},
-                        {"contact_number", optional_json(contact_number)}};
+  record["contacts"] = contacts_json(mean_overlap_over_a, contact_number);
   return record.dump();
 }
 

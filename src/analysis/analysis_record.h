@@ -4,7 +4,10 @@
 // viscous_number, shear_rate, volume_fraction, shear_stress, pressure_yy, mu_yy,
 // viscous_number_yy, each {mean, std_error}), the steady-state summary, the control
 // ({mode, shear_rate, target, volume_fraction}), the controlled output's steady state
-// (output_steady_state, stress and pressure modes only) and the contact statistics.
+// (output_steady_state, stress and pressure modes only) and the contact statistics. A
+// protocol run stores its own analysis under "protocol" instead of the quantities
+// (analysis/protocol_analysis.h); stress-activated friction adds "friction"
+// (run/run_summary.cpp, read by store/thickening_runs.h).
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +22,11 @@ namespace rheo::analysis {
 // {"mean": m, "std_error": e}, a non-finite number as null: the form of every quantity in
 // analysis_json and in flow-curve's JSON report.
 nlohmann::json mean_with_error_json(const MeanWithError& value);
+
+// {"mean_overlap_over_a": ..., "contact_number": ...} (missing = null): the contacts of
+// every stored run, steady or protocol (run/run_summary.cpp).
+nlohmann::json contacts_json(std::optional<double> mean_overlap_over_a,
+                             std::optional<double> contact_number);
 
 // The analysis_json text of a run: its quantities, its steady state and its contacts
 // (mean overlap over a, contact number; missing = null).

@@ -143,10 +143,6 @@ analysis::RunControl run_control(const DimensionlessPoint& point,
 
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 // A protocol run (reversal, oscillation, steps): its own analysis (analysis/
 // protocol_analysis.h) under analysis_json.protocol, and as the point's eta_r the
 // oscillation's |eta*| / eta_f, the reversal's forward steady value or the first step's.
@@ -177,8 +173,8 @@ PointResult summarise_protocol_run(const StressSeries& series, const Dimensionle
       settled, contacts.mean_overlap_over_a, stokes_number, settings.realised_a_over_L));
   nlohmann::json record;
   record["protocol"] = analysis::protocol_json(analysis);
-  record["contacts"] = {{"mean_overlap_over_a", optional_json(contacts.mean_overlap_over_a)},
-                        {"contact_number", optional_json(contacts.contact_number)}};
+  record["contacts"] =
+      analysis::contacts_json(contacts.mean_overlap_over_a, contacts.contact_number);
   result.analysis_json = record.dump();
   return result;
 }
