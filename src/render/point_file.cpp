@@ -29,6 +29,9 @@ DimensionlessPoint read_point_file(const std::filesystem::path& dir) {
     set_parameter(point, key.name, parse_parameter_value(key, json[key.name], key.name));
   }
   if (json.contains("replica")) point.replica = json["replica"].get<int>();
+  // A continued point's link and particle count (not spec keys: the chain sets them).
+  if (json.contains("continues_from")) point.continues_from = json["continues_from"].get<std::string>();
+  if (json.contains("chain_phi")) point.chain_phi = json["chain_phi"].get<double>();
   return point;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@
 #include "common/input_error.h"
 #include "spec/auto_timestep.h"
 #include "spec/lammps_mapping.h"
+#include "spec/point_hash.h"
 #include "spec/repulsion_coefficients.h"
 
 namespace rheo {
@@ -236,6 +238,14 @@ std::optional<PointProblem> point_problem(const DimensionlessPoint& point) {
                                     settings.run_steps, settings.timestep,
                                     settings.shear_rate, kMaxInt32)};
   }
+  if (settings.approach_steps > kMaxInt32) {
+    return PointProblem{"approach_strain",
+                        fmt::format("the approach to phi = {} needs {} steps of dt = {}, more "
+                                    "than LAMMPS's {} per run; lower approach_strain",
+                                    point.phi, settings.approach_steps, settings.timestep,
+                                    kMaxInt32),
+                        false};
+  }
   if (settings.thermo_every > kMaxInt32) {
     return PointProblem{"strain",
                         fmt::format("a stress output every {} strain needs {} steps, more "
@@ -364,6 +374,8 @@ std::optional<double> parameter_of(const DimensionlessPoint& p, const std::strin
   if (key == "repulsion_length") return p.repulsion_length;
   if (key == "rolling_friction") return p.rolling_friction;
   if (key == "adhesion_ratio") return p.adhesion_ratio;
+  if (key == "start") return static_cast<double>(p.start);
+  if (key == "approach_strain") return p.approach_strain;
   throw std::logic_error("parameter_of: no key " + key);
 }
 
@@ -558,8 +570,101 @@ void check_friction_keys(const CampaignSpec& spec, const DimensionlessPoint& poi
   }
 }
 
+// The keys a chain may continue along, and the control each needs: along phi the state is
+// compressed or dilated to the next phi; along the others the target simply changes.
+struct ChainKey {
+  const char* key;
+  ControlMode control;
+};
+const std::vector<ChainKey>& chain_keys() {
+  static const std::vector<ChainKey> keys = {{"phi", ControlMode::rate},
+                                             {"rate_ratio", ControlMode::rate},
+                                             {"viscous_number", ControlMode::pressure},
+                                             {"stress_ratio", ControlMode::stress}};
+  return keys;
+}
+
+// Warm starts: a continued point needs a swept chain key that fits its control, a steady
+// protocol, and approach_strain only along phi.
+void check_start_keys(const CampaignSpec& spec, const DimensionlessPoint& point,
+                      const std::vector<std::size_t>& index) {
+  const bool continued = point.start == StartMode::continued;
+  const std::string approach_field = source_field(spec, index, "approach_strain");
+  if (!continued) {
+    if (point.approach_strain != 0)
+      throw InputError(approach_field, fmt::format("{}", point.approach_strain),
+                       "is a parameter of start \"continue\", not of this point's start "
+                       "\"fresh\"; remove it or set \"start\"");
+    return;
+  }
+  const std::string start_field = source_field(spec, index, "start");
+  const std::string chain_text = fmt::format("\"{}\"", spec.chain);
+  const ChainKey* chain = nullptr;
+  for (const auto& k : chain_keys())
+    if (spec.chain == k.key) chain = &k;
+  if (!chain) {
+    std::string names;
+    for (const auto& k : chain_keys()) names += (names.empty() ? "\"" : "\", \"") + std::string(k.key);
+    throw InputError("chain", chain_text,
+                     fmt::format("a chain continues along one of {}\"", names));
+  }
+  bool swept = false;
+  for (const auto& axis : spec.sweep) swept = swept || axis.key == spec.chain;
+  if (!swept)
+    throw InputError("chain", chain_text,
+                     fmt::format("is not swept: a chain continues from one value of its sweep "
+                                 "list to the next; sweep '{}' or set start \"fresh\" ({})",
+                                 spec.chain, start_field));
+  if (point.control != chain->control)
+    throw InputError("chain", chain_text,
+                     fmt::format("continues under control \"{}\", not this point's \"{}\"",
+                                 to_string(chain->control), to_string(point.control)));
+  if (point.protocol != ShearProtocol::steady)
+    throw InputError(start_field, "\"continue\"",
+                     fmt::format("continues a steady shear; protocol \"{}\" starts from rest: "
+                                 "set start \"fresh\"",
+                                 to_string(point.protocol)));
+  if (point.approach_strain != 0 && spec.chain != "phi")
+    throw InputError(approach_field, fmt::format("{}", point.approach_strain),
+                     fmt::format("is the strain of the compression along phi; a chain along "
+                                 "{} changes its target at once: remove it",
+                                 chain_text));
+}
+
+// Links each continued point to the one before it in its chain, as points() documents:
+// the chain axis, and per chain (replica and the other axes' indices) its last point so
+// far; the odometer reaches a chain's points in its sweep list's order.
+class ChainLinker {
+ public:
+  explicit ChainLinker(const CampaignSpec& spec) : axis_(spec.sweep.size()) {
+    for (std::size_t a = 0; a < spec.sweep.size(); ++a)
+      if (spec.sweep[a].key == spec.chain) axis_ = a;
+  }
+  void link(DimensionlessPoint& point, const std::vector<std::size_t>& index) {
+    if (point.start != StartMode::continued || axis_ == index.size()) return;
+    std::vector<std::size_t> others = index;
+    others[axis_] = 0;
+    const auto key = std::make_pair(point.replica, others);
+    const auto end = ends_.find(key);
+    if (end != ends_.end()) {
+      point.continues_from = end->second.hash;
+      point.chain_phi = end->second.first_phi;
+    }
+    ends_[key] = {point_hash(point), point.chain_phi != 0 ? point.chain_phi : point.phi};
+  }
+
+ private:
+  struct ChainEnd {
+    std::string hash;
+    double first_phi;
+  };
+  std::size_t axis_;
+  std::map<std::pair<int, std::vector<std::size_t>>, ChainEnd> ends_;
+};
+
 void validate_point(const CampaignSpec& spec, const DimensionlessPoint& point,
                     const std::vector<std::size_t>& index) {
+  check_start_keys(spec, point, index);
   check_control_keys(spec, point, index);
   check_protocol_keys(spec, point, index);
   check_friction_keys(spec, point, index);
@@ -602,7 +707,9 @@ std::size_t CampaignSpec::point_count() const {
 std::vector<DimensionlessPoint> CampaignSpec::points() const {
   std::vector<DimensionlessPoint> result;
   result.reserve(point_count() <= kMaxCampaignPoints ? point_count() : 0);
-  for_each_point(*this, [&](const DimensionlessPoint& point, const std::vector<std::size_t>&) {
+  ChainLinker chains(*this);
+  for_each_point(*this, [&](DimensionlessPoint point, const std::vector<std::size_t>& index) {
+    chains.link(point, index);
     result.push_back(point);
   });
   return result;
@@ -615,8 +722,9 @@ void validate_campaign_points(const CampaignSpec& spec) {
                                  "times replicas)",
                                  kMaxCampaignPoints));
   }
-  for_each_point(spec, [&](const DimensionlessPoint& point,
-                           const std::vector<std::size_t>& index) {
+  ChainLinker chains(spec);
+  for_each_point(spec, [&](DimensionlessPoint point, const std::vector<std::size_t>& index) {
+    chains.link(point, index);  // a continued point has its chain's particles
     validate_point(spec, point, index);
   });
 }

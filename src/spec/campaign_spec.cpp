@@ -19,7 +19,7 @@ namespace {
 using Json = nlohmann::ordered_json;  // keeps the spec's key order for the sweep
 
 const std::vector<std::string> kTopLevelKeys = {"name", "description", "base", "sweep",
-                                                "replicas"};
+                                                "replicas", "chain"};
 
 // nlohmann's message after its own "... at line L, column C: " prefix, cut short: it
 // quotes the token read so far, which may be a whole unterminated megabyte string.
@@ -229,6 +229,21 @@ std::vector<SweepAxis> parse_sweep(const Json& sweep) {
   return axes;
 }
 
+// The chain key: a string naming a parameter key (validate_campaign_points checks that it
+// is swept and fits the points' control); "phi" when not given.
+std::string parse_chain(const Json& root) {
+  if (!root.contains("chain")) return "phi";
+  const Json& chain = root["chain"];
+  if (!chain.is_string())
+    throw InputError("chain", json_value_text(chain),
+                     "must be the name of a swept key, such as \"phi\"");
+  const std::string key = chain.get<std::string>();
+  if (!find_parameter_key(key))
+    throw InputError("chain", json_value_text(chain),
+                     unknown_key_message(key, parameter_key_names()));
+  return key;
+}
+
 CampaignSpec parse_spec(const std::string& text, const std::string& source) {
   const Json root = parse_json(text, source);
   if (!root.is_object()) {
@@ -258,6 +273,7 @@ CampaignSpec parse_spec(const std::string& text, const std::string& source) {
                   parse_parameter_value(*find_parameter_key(name), value, "base." + name));
   }
   if (root.contains("sweep")) spec.sweep = parse_sweep(require_object(root, "sweep"));
+  spec.chain = parse_chain(root);
 
   for (const auto& key : parameter_keys()) {
     if (!key.required || base.contains(key.name) || root.value("sweep", Json::object())

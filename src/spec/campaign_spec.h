@@ -33,12 +33,18 @@ struct CampaignSpec {
   int replicas = 1;
   DimensionlessPoint base;  // defaults + base values; swept keys are overridden per point
   std::vector<SweepAxis> sweep;  // in spec order
+  // The swept key along which points with start "continue" form chains (docs/spec.md,
+  // "Warm starts"): "phi" unless the spec's top-level "chain" names another.
+  std::string chain = "phi";
 
   // Number of points: product of sweep lengths times replicas.
   std::size_t point_count() const;
   // Replica-major: all points of replica 0, then replica 1, ... Within a replica, the
   // Cartesian product over sweep axes with the first axis varying slowest (nested loops in
-  // spec order). Replica r has seed = point seed + 1000 r and replica = r.
+  // spec order). Replica r has seed = point seed + 1000 r and replica = r. A point with
+  // start "continue" continues from the point before it in the chain key's sweep list
+  // (equal in every other key): continues_from is that point's hash, chain_phi the phi of
+  // the first point of its chain; the first one has neither and creates its packing.
   std::vector<DimensionlessPoint> points() const;
 };
 

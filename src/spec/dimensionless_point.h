@@ -3,10 +3,12 @@
 // (Ness 2022). Units: a = 1 (small radius), rho = 1, k_n = 1e4, see docs/spec.md.
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "spec/control_mode.h"
 #include "spec/friction_model.h"
 #include "spec/shear_protocol.h"
+#include "spec/start_mode.h"
 
 namespace rheo {
 
@@ -59,6 +61,13 @@ struct DimensionlessPoint {
   // Other contact physics (docs/spec.md, "Contact extras"); 0 = none.
   double rolling_friction = 0;  // mu_roll of granular's rolling sds (k_roll = k_t)
   double adhesion_ratio = 0;    // sigma_a / the point's stress, sigma_a = F_a / (6 pi a^2)
+  // Warm starts (docs/spec.md, "Warm starts"). Under "continue" the points along the spec's
+  // chain key form a chain: the first creates its packing, each later one starts from the
+  // final state of the one before (continues_from), with the first one's particles.
+  StartMode start = StartMode::fresh;
+  double approach_strain = 0;   // chain along phi: strain of the compression; 0 = default
+  std::string continues_from;   // hash of the point this one starts from; empty: creates
+  double chain_phi = 0;         // phi of the chain's first point (sets N); 0 = own phi
 };
 
 }  // namespace rheo

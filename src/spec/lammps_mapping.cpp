@@ -49,12 +49,14 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   s.diameter_large = 2 * s.radius_large;
 
   // Equal numbers n of each type. n is rounded from the requested a/L; the box is then
-  // resized so phi is exact, and the a/L actually simulated is stored.
+  // resized so phi is exact, and the a/L actually simulated is stored. A continued point
+  // keeps the particles of its chain, whose first point's phi set them.
   const double pair_volume =
       4.0 / 3.0 * kPi * (std::pow(a, 3) + std::pow(s.radius_large, 3));
   const double nominal_length = a / point.a_over_L;
+  const double count_phi = point.chain_phi > 0 ? point.chain_phi : point.phi;
   const std::int64_t n =
-      saturating_round(point.phi * std::pow(nominal_length, 3) / pair_volume);
+      saturating_round(count_phi * std::pow(nominal_length, 3) / pair_volume);
   s.n_large = n;
   s.n_small = n;
   s.box_length = std::cbrt(static_cast<double>(n) * pair_volume / point.phi);
@@ -192,6 +194,16 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
       s.repulsion_length =
           (point.repulsion_length > 0 ? point.repulsion_length : kDefaultRepulsionLength) * a;
     }
+  }
+
+  // A continued point's approach: along phi (the only chain whose points' phi differ from
+  // their first's), the compression's steps at the point's rate; along a target, none (the
+  // state is passed on as it is).
+  s.continued = !point.continues_from.empty();
+  if (s.continued && point.chain_phi != point.phi) {
+    const double strain =
+        point.approach_strain > 0 ? point.approach_strain : kDefaultApproachStrain;
+    s.approach_steps = std::max<std::int64_t>(1, saturating_round(strain / strain_per_step));
   }
 
   s.seed_large = point.seed;

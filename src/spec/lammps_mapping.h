@@ -82,6 +82,12 @@ inline constexpr double kAdhesionRange = 0.01;
 // The largest overlap an isolated adhesive bond may pull its contact to (F_a / k_n), in a.
 inline constexpr double kMaxAdhesionOverlap = 0.01;
 
+// Warm starts (docs/numerics.md, "Warm starts"): a point continued along phi is brought
+// from its predecessor's phi to its own by an isotropic affine compression (or dilation)
+// under shear over this strain, unless approach_strain says otherwise. At 0.2 a step of
+// 0.03 in phi near 0.55 compresses at about a quarter of the shear rate.
+inline constexpr double kDefaultApproachStrain = 0.2;
+
 // Number of steps of a step program: the last may be shorter than step_strain.
 std::int64_t program_step_count(const DimensionlessPoint& point);
 // The steps of a step program, as run and as rendered: rate (or stress) factors 1, f, 1,

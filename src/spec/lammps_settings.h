@@ -81,6 +81,11 @@ struct LammpsSettings {
   double rolling_friction = 0;
   double adhesion_force = 0;
   double adhesion_range = 0;
+  // Warm start (start "continue", not the first of its chain): the shear run starts from
+  // the state of the point before it (in.approach, not in.create), after approach_steps
+  // of compression to this point's phi (0 along a chain of targets).
+  bool continued = false;
+  std::int64_t approach_steps = 0;
   std::int64_t seed_large = 0;    // create_atoms seed of type 1
   std::int64_t seed_small = 0;    // create_atoms seed of type 2
 };

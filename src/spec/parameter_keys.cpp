@@ -108,6 +108,11 @@ const std::vector<ParameterKey>& parameter_keys() {
        "rolling friction coefficient mu_roll, 0 for none"},
       {"adhesion_ratio", K::real, false, 0, false, kInf, false,
        "adhesive stress F_a / (6 pi a^2) over the point's stress, 0 for none"},
+      {"start", K::choice, false, 0, false, 1, false,
+       "where the shear run starts: \"fresh\" (a new packing) or \"continue\" (the state "
+       "of the point before it along the chain key)"},
+      {"approach_strain", K::real, false, 0, true, kInf, false,
+       "strain over which a continued point is brought to its volume fraction"},
   };
   return keys;
 }
@@ -117,11 +122,13 @@ const std::vector<std::string>& choice_names(const ParameterKey& key) {
   static const std::vector<std::string> protocol = {"steady", "reversal", "oscillatory",
                                                     "steps"};
   static const std::vector<std::string> friction = {"constant", "critical_load", "repulsion"};
+  static const std::vector<std::string> start = {"fresh", "continue"};
   static const std::vector<std::string> none;
   const std::string name = key.name;
   return name == "control" ? control
          : name == "protocol" ? protocol
          : name == "friction_model" ? friction
+         : name == "start" ? start
                                     : none;
 }
 
@@ -261,6 +268,8 @@ void set_parameter(DimensionlessPoint& point, const std::string& key,
   else if (key == "repulsion_length") point.repulsion_length = x;
   else if (key == "rolling_friction") point.rolling_friction = x;
   else if (key == "adhesion_ratio") point.adhesion_ratio = x;
+  else if (key == "start") point.start = static_cast<StartMode>(static_cast<int>(x));
+  else if (key == "approach_strain") point.approach_strain = x;
   else throw std::logic_error("set_parameter: no key " + key);
 }
 

@@ -73,6 +73,12 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   if (p.repulsion_length != 0) all["repulsion_length"] = canonical_real(p.repulsion_length);
   if (p.rolling_friction != 0) all["rolling_friction"] = canonical_real(p.rolling_friction);
   if (p.adhesion_ratio != 0) all["adhesion_ratio"] = canonical_real(p.adhesion_ratio);
+  // A continued point is its chain: the state it starts from is the hash of the point
+  // before it, so a changed neighbour gives new points from it on (docs/spec.md).
+  if (p.start != StartMode::fresh) all["start"] = fmt::format("\"{}\"", to_string(p.start));
+  if (p.approach_strain != 0) all["approach_strain"] = canonical_real(p.approach_strain);
+  if (!p.continues_from.empty()) all["continues_from"] = fmt::format("\"{}\"", p.continues_from);
+  if (p.chain_phi != 0) all["chain_phi"] = canonical_real(p.chain_phi);
   std::string text = "{";
   for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
@@ -132,12 +138,16 @@ nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& p) {
   if (p.repulsion_length != 0) j["repulsion_length"] = p.repulsion_length;
   if (p.rolling_friction != 0) j["rolling_friction"] = p.rolling_friction;
   if (p.adhesion_ratio != 0) j["adhesion_ratio"] = p.adhesion_ratio;
+  if (p.start != StartMode::fresh) j["start"] = to_string(p.start);
+  if (p.approach_strain != 0) j["approach_strain"] = p.approach_strain;
   return j;
 }
 
 nlohmann::json point_to_json(const DimensionlessPoint& p) {
   nlohmann::json j = point_to_spec_base(p);
   j["replica"] = p.replica;
+  if (!p.continues_from.empty()) j["continues_from"] = p.continues_from;
+  if (p.chain_phi != 0) j["chain_phi"] = p.chain_phi;
   return j;
 }
 

@@ -20,10 +20,12 @@ std::string point_hash(const DimensionlessPoint& point);
 std::string fnv1a_64_hex(const std::string& text);
 
 // The point's spec keys as the "base" of a one-point spec: parsing it gives this point
-// back (replica 0), so its hash is the point's own when replica is 0.
+// back (replica 0), so its hash is the point's own when replica is 0 and it starts fresh
+// or heads its chain (a chain's link is no spec key: the spec's order makes it).
 nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& point);
 
-// The same fields as a JSON object, plus replica (for storage and display; not canonical).
+// The same fields as a JSON object, plus replica and a continued point's continues_from
+// and chain_phi (for storage and display; not canonical).
 nlohmann::json point_to_json(const DimensionlessPoint& point);
 
 }  // namespace rheo
