@@ -74,6 +74,20 @@ std::string shear_fix_command(const LammpsSettings& s, const DimensionlessPoint&
   return text;
 }
 
+std::string approach_fix_command(const LammpsSettings& s, const DimensionlessPoint& point) {
+  std::string text = fmt::format("fix approach all rheo/control every {} stress_compute str rate {}",
+                                 kControlEverySteps, real(s.shear_rate));
+  if (s.approach_steps > 0) text += fmt::format(" volume_fraction {}", real(point.phi));
+  return text;
+}
+
+bool is_approach_fix_command(const std::string& text) {
+  static const std::string num = R"([0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)";
+  static const std::regex form("fix approach all rheo/control every [1-9][0-9]* stress_compute "
+                               "str rate " + num + "( volume_fraction " + num + ")?");
+  return std::regex_match(text, form);
+}
+
 bool is_shear_fix_command(const std::string& text) {
   static const std::string num = R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)";
   static const std::string count = "[1-9][0-9]*";

@@ -24,6 +24,12 @@ inline constexpr const char* kControlStrainColumn = "f_2[5]";
 
 std::string shear_fix_command(const LammpsSettings& settings, const DimensionlessPoint& point);
 
+// in.approach's fix (templates/in.approach, docs/numerics.md "Warm starts"): the point's
+// shear rate and, along phi, the compression or dilation to the point's phi over the run
+// (fix rheo/control's volume_fraction keyword); ID "approach".
+std::string approach_fix_command(const LammpsSettings& settings, const DimensionlessPoint& point);
+bool is_approach_fix_command(const std::string& text);
+
 // Whether `text` is one of the forms shear_fix_command produces (numbers in the number
 // places, nothing else).
 bool is_shear_fix_command(const std::string& text);

@@ -69,6 +69,9 @@ bool is_generated_line(const std::string& name, const std::string& text) {
   if (name == "shear_fix_command") return is_shear_fix_command(text);
   if (name == "pair_commands") return is_pair_commands(text);
   if (name == "newton") return text == "off" || text == "on";
+  if (name == "read_state_command")
+    return text == "read_data data.file" || text == "read_restart state.start";
+  if (name == "approach_fix_command") return is_approach_fix_command(text);
   return false;
 }
 
@@ -129,6 +132,9 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"run_dump_command", dump_command(point.dump_every, "run.dump")},
       {"restart_command",
        restart_command(restart_every_steps(s, kDefaultRestartEveryStrain))},
+      {"read_state_command", s.continued ? "read_restart state.start" : "read_data data.file"},
+      {"approach_fix_command", approach_fix_command(s, point)},
+      {"approach_steps", integer(s.approach_steps)},
   };
 }
 
@@ -166,22 +172,6 @@ std::string render_template(const std::string& text,
   return out;
 }
 
-void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
-                         const DimensionlessPoint& point, const std::string& out_dir) {
-  const auto values = template_values(settings, point);
-  const std::filesystem::path in_dir(template_dir);
-  const std::filesystem::path target(out_dir);
-  std::filesystem::create_directories(target);
-  for (const char* file : {kCreateInputFile, kRunInputFile}) {
-    const std::string text = read_file(in_dir / file);
-    try {
-      write_file(target / file, render_template(text, values));
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error((in_dir / file).string() + ": " + e.what());
-    }
-  }
-}
-
 std::int64_t restart_every_steps(const LammpsSettings& s, double strain_interval) {
   if (!(strain_interval > 0) || !(s.timestep > 0) || !(s.shear_rate > 0)) return 0;
   const std::int64_t thermo = std::max<std::int64_t>(1, s.thermo_every);
@@ -212,12 +202,23 @@ void render_files(const std::string& template_dir, const std::string& out_dir,
 }
 }  // namespace
 
+// A continued point starts from in.approach, not from a packing of its own.
+const char* first_stage_input(const LammpsSettings& settings) {
+  return settings.continued ? kApproachInputFile : kCreateInputFile;
+}
+
 void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
                          const DimensionlessPoint& point, const std::string& out_dir,
                          double restart_every_strain) {
   auto values = template_values(settings, point);
   values["restart_command"] = restart_command(restart_every_steps(settings, restart_every_strain));
-  render_files(template_dir, out_dir, values, {kCreateInputFile, kRunInputFile});
+  render_files(template_dir, out_dir, values, {first_stage_input(settings), kRunInputFile});
+}
+
+void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
+                         const DimensionlessPoint& point, const std::string& out_dir) {
+  render_files(template_dir, out_dir, template_values(settings, point),
+               {first_stage_input(settings), kRunInputFile});
 }
 
 void render_resume_input(const std::string& template_dir, const LammpsSettings& settings,

@@ -1,5 +1,6 @@
 #pragma once
-// LAMMPS inputs from templates (templates/in.create, templates/in.run): every {{name}} is
+// LAMMPS inputs from templates (templates/in.create or in.approach, templates/in.run and
+// in.resume): every {{name}} is
 // replaced by a validated number of the point's LammpsSettings, never by user text.
 #include <map>
 #include <string>
@@ -43,8 +44,9 @@ void render_resume_input(const std::string& template_dir, const LammpsSettings& 
                          const DimensionlessPoint& point, const std::string& out_dir,
                          double restart_every_strain, std::int64_t restart_step);
 
-// Renders template_dir/in.create and template_dir/in.run into out_dir (created if
-// missing). Throws std::runtime_error when a template cannot be read or a file written.
+// Renders template_dir/in.create (in.approach for a continued point: settings.continued)
+// and template_dir/in.run into out_dir (created if missing). Throws std::runtime_error
+// when a template cannot be read or a file written.
 void render_point_inputs(const std::string& template_dir, const LammpsSettings& settings,
                          const DimensionlessPoint& point, const std::string& out_dir);
 
