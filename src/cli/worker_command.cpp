@@ -42,14 +42,20 @@ int worker_main(int argc, char** argv) {
   } else if (access(kResumeInputFile, R_OK) == 0) {
     run_lammps_stages({{kResumeInputFile, kRunLogFile}}, MPI_COMM_WORLD);
   } else if (access(kPointFile, R_OK) != 0) {
-    // A folder rendered by hand (rheo-campaign render): the two stages as they are.
-    run_lammps_stages({{kCreateInputFile, kCreateLogFile}, {kRunInputFile, kRunLogFile}},
+    // A folder rendered by hand (rheo-campaign render): the two stages as they are (a
+    // continued point's first needs its predecessor's state.final as state.previous).
+    const bool continued = access(kApproachInputFile, R_OK) == 0;
+    run_lammps_stages({{continued ? kApproachInputFile : kCreateInputFile,
+                        continued ? kApproachLogFile : kCreateLogFile},
+                       {kRunInputFile, kRunLogFile}},
                       MPI_COMM_WORLD);
   } else {
     const DimensionlessPoint point = read_point_file(".");
     const LammpsSettings settings = map_to_lammps(point);
     install_stop_handlers();
-    status = create_stage(point, settings, MPI_COMM_WORLD, rank);
+    // A continued point (start "continue") starts from its chain's state, not a packing.
+    status = settings.continued ? approach_stage(point, settings, MPI_COMM_WORLD, rank)
+                                : create_stage(point, settings, MPI_COMM_WORLD, rank);
     if (status == 0) status = shear_stage(point, settings, MPI_COMM_WORLD, rank, kRunInputFile);
   }
   MPI_Finalize();

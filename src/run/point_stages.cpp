@@ -30,6 +30,8 @@
 #include "render/point_folder.h"
 #include "run/chunk_stopping.h"
 #include "run/control_status.h"
+#include "run/file_text.h"
+#include "run/log_parser.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
 #include "run/worker_exit_status.h"
@@ -132,6 +134,25 @@ std::optional<int> record_control(LammpsInstance& lmp, const DimensionlessPoint&
   return std::nullopt;
 }
 
+// A chain's point ends by writing its final state for the next point (docs/spec.md, "Warm
+// starts"); noinit as in interrupted(). The other points write nothing.
+int finished(LammpsInstance& lmp, const DimensionlessPoint& point) {
+  if (point.start == StartMode::continued)
+    lmp.command(std::string("write_restart ") + kFinalStateFile + " noinit");
+  return 0;
+}
+
+// The volume fraction at the approach's first and last thermo rows (f_approach[3]).
+std::pair<double, double> approach_volume_fractions() {
+  const auto log = parse_lammps_log(read_file_text(kApproachLogFile));
+  for (auto block = log.blocks.rbegin(); block != log.blocks.rend(); ++block) {
+    const auto phi = block->column_index("f_approach[3]");
+    if (phi && !block->rows.empty())
+      return {block->rows.front()[*phi], block->rows.back()[*phi]};
+  }
+  return {NAN, NAN};
+}
+
 }  // namespace
 
 int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
@@ -161,6 +182,32 @@ int create_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_C
   return ok ? 0 : kWorkerCreationFailed;
 }
 
+int approach_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Comm comm,
+                   int rank) {
+  const auto start = std::chrono::steady_clock::now();
+  {
+    LammpsInstance lmp(kApproachLogFile, comm);
+    lmp.file(kApproachInputFile);
+    lmp.flush_log();
+  }
+  const double wall = seconds_since(start);
+  if (rank == 0) {
+    const auto [before, after] = approach_volume_fractions();
+    const double strain = static_cast<double>(s.approach_steps) * s.shear_rate * s.timestep;
+    write_json(kApproachRecordFile, {{"continues_from", point.continues_from},
+                                     {"steps", s.approach_steps},
+                                     {"strain", strain},
+                                     {"phi_before", finite_or_null(before)},
+                                     {"phi_after", finite_or_null(after)},
+                                     {"wall_seconds", wall}});
+    std::printf("approach from %s: %lld steps (strain %.3g), phi %.4f -> %.4f, %.1f s\n",
+                point.continues_from.c_str(), static_cast<long long>(s.approach_steps), strain,
+                before, after, wall);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 // input: in.run, or in.resume for a point continued from its restart file; either way the
 // chunks decide on the whole series, the parts logged before a kill (run.part<k>.log)
 // joined with run.log, as the runner will store it.
@@ -175,9 +222,10 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
   if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
   const bool controlled = point.control != ControlMode::rate;
   if (controlled) {
-    if (const auto exit = record_control(lmp, point, s, rank)) return *exit;
+    if (const auto exit = record_control(lmp, point, s, rank))
+      return *exit == 0 ? finished(lmp, point) : *exit;
   }
-  if (!(point.target_error > 0)) return 0;
+  if (!(point.target_error > 0)) return finished(lmp, point);
   const bool resumed = std::strcmp(input, kResumeInputFile) == 0;
   // Under imposed stress the chunks run on past the strain at which in.run's fix halt ends it.
   if (point.control == ControlMode::stress) lmp.command("unfix rheo_halt");
@@ -237,7 +285,8 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
     lmp.command(fmt::format("run {} post no", steps));
     if (const int signal = lmp.stopped_by_signal()) return interrupted(lmp, rank, signal);
     if (controlled) {
-      if (const auto exit = record_control(lmp, point, s, rank)) return *exit;
+      if (const auto exit = record_control(lmp, point, s, rank))
+        return *exit == 0 ? finished(lmp, point) : *exit;
     }
     ++chunks;
   }
@@ -251,7 +300,7 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
                              {"relative_error", std::isfinite(rel_error)
                                                     ? nlohmann::json(rel_error)
                                                     : nlohmann::json(nullptr)}});
-  return 0;
+  return finished(lmp, point);
 }
 
 

@@ -77,7 +77,7 @@ void attach_worker_records(PointResult& result, const std::string& point_dir) {
   // control.json goes under "controller": "control" is the analysis's own (its RunControl).
   const std::pair<const char*, const char*> records[] = {
       {kCreationRecordFile, "creation"}, {kStopRecordFile, "stop"},
-      {kControlRecordFile, "controller"}};
+      {kControlRecordFile, "controller"}, {kApproachRecordFile, "approach"}};
   for (const auto& [file, key] : records) {
     std::ifstream in(std::filesystem::path(point_dir) / file);
     if (!in) continue;

@@ -22,8 +22,9 @@ std::optional<std::string> instability_reason(const StressSeries& series,
                                               const LammpsSettings& settings);
 
 // The worker's records in a point folder (creation.json: overlap and cost of the packing;
-// stop.json: why the shear run stopped; control.json: fix rheo/control's end state), merged
-// into result.analysis_json; an arrested flow adds the quality flag "arrested".
+// stop.json: why the shear run stopped; control.json: fix rheo/control's end state;
+// approach.json: a continued point's start from its chain), merged into
+// result.analysis_json; an arrested flow adds the quality flag "arrested".
 void attach_worker_records(PointResult& result, const std::string& point_dir);
 
 // Contacts of the sheared packing, from the `compute contacts all pair lubricate/bmpoly`
