@@ -21,6 +21,7 @@
 #include "scale/collected_status.h"
 #include "scale/shell_quote.h"
 #include "scale/task_store.h"
+#include "run/point_chains.h"
 #include "spec/campaign_spec.h"
 #include "common/input_error.h"
 #include "spec/spec_file.h"
@@ -70,7 +71,11 @@ int array_command(const ArrayArgs& args) {
   job.spec_path = fs::absolute(args.spec_path).string();
   job.db_path = main_db;
   job.output_dir = (fs::path(task_store_dir(main_db)) / "logs").string();
-  job.points = records.size();
+  // The share is a chain (run/point_chains.h): a task runs whole chains, one by default,
+  // in order; without warm starts every point is a chain of its own.
+  const auto chains = chain_numbers(records);
+  const std::size_t chain_count = records.empty() ? 0 : 1 + *std::max_element(chains.begin(), chains.end());
+  job.points = chain_count;
   job.points_per_task = static_cast<std::size_t>(args.points_per_task);
   job.ranks_per_point = args.ranks_per_point;
   job.time_limit = args.time_limit;
@@ -97,8 +102,14 @@ int array_command(const ArrayArgs& args) {
         measured[c.n_particles].first += *c.wall_seconds;
         measured[c.n_particles].second += 1;
       }
-    fmt::print("campaign '{}': {} points in {} array tasks ({} per task, {} rank(s) each)\n",
-               spec.name, records.size(), tasks, job.points_per_task, job.ranks_per_point);
+    if (chain_count == records.size())
+      fmt::print("campaign '{}': {} points in {} array tasks ({} per task, {} rank(s) each)\n",
+                 spec.name, records.size(), tasks, job.points_per_task, job.ranks_per_point);
+    else
+      fmt::print("campaign '{}': {} points in {} chains along {}, in {} array tasks ({} "
+                 "chain(s) per task, run in order; {} rank(s) each)\n",
+                 spec.name, records.size(), chain_count, spec.chain, tasks,
+                 job.points_per_task, job.ranks_per_point);
     fmt::print("{:>5}  {:<16}  {:>6}  {:>6}  {:<8}  {:>10}  {}\n", "task", "point", "phi", "N",
                "state", "core-h", "note");
     double core_hours = 0;
@@ -118,14 +129,17 @@ int array_command(const ArrayArgs& args) {
           hours = m->second.first / m->second.second * job.ranks_per_point / 3600;
           note = fmt::format("measured ({} done of N = {})", m->second.second, n);
         } else {
-          hours = static_cast<double>(r.settings.create_steps + r.settings.run_steps) * n /
+          const auto first_stage = r.settings.continued ? r.settings.approach_steps
+                                                        : r.settings.create_steps;
+          hours = static_cast<double>(first_stage + r.settings.run_steps) * n /
                   kParticleStepsPerCoreSecond / 3600;
           note = "estimated from 5e6 particle-steps per core-second";
         }
         core_hours += hours;
       }
       if (state == "failed" && found != by_hash.end()) note = found->second->detail;
-      fmt::print("{:>5}  {:<16}  {:>6g}  {:>6}  {:<8}  {:>10.3g}  {}\n", k % tasks, r.hash,
+      if (r.settings.continued) note += " (continues from " + r.point.continues_from + ")";
+      fmt::print("{:>5}  {:<16}  {:>6g}  {:>6}  {:<8}  {:>10.3g}  {}\n", chains[k] % tasks, r.hash,
                  r.point.phi, n, state, hours, note);
     }
     fmt::print("new {}, done {}, failed {}, running {}, stale {}; estimated {:.3g} core-hours "

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "build_info.h"
@@ -19,6 +20,7 @@
 #include "render/point_folder.h"
 #include "run/file_text.h"
 #include "run/log_parser.h"
+#include "run/point_chains.h"
 #include "run/progress_reader.h"
 #include "run/restart_resume.h"
 #include "run/run_summary.h"
@@ -59,7 +61,7 @@ std::string failure_reason(const fs::path& dir, const WorkerExit& exit) {
                                               false);
     if (record.is_object() && record.value("reason", "") != "") return record["reason"];
   }
-  for (const char* log : {kRunLogFile, kCreateLogFile}) {
+  for (const char* log : {kRunLogFile, kCreateLogFile, kApproachLogFile}) {
     const auto parsed = parse_lammps_log(read_file_text(dir / log));
     if (parsed.error) {
       std::string text = fmt::format("{} ({})", parsed.error->text, log);
@@ -95,17 +97,19 @@ std::string work_root_for(const std::string& db_path) {
 
 namespace {
 
-// The points of this task: k % task_count == task in the spec's order (every task of an
-// array computes the same split without talking to the others), less those done or
-// running here (runnable) or done in another database.
+// The points of this task: those of chains c with c % task_count == task, chains numbered
+// in the spec's order (every task of an array computes the same split without talking to
+// the others; without warm starts chain k is point k), less those done or running here
+// (runnable) or done in another database.
 std::vector<const PointRecord*> task_share(const std::vector<PointRecord>& records,
                                            const CampaignRunOptions& options,
                                            const std::unordered_set<std::string>& runnable,
                                            const std::unordered_set<std::string>& done_elsewhere,
                                            std::size_t& skipped) {
   std::vector<const PointRecord*> share;
+  const auto chains = chain_numbers(records);
   for (std::size_t k = 0; k < records.size(); ++k) {
-    if (static_cast<int>(k % options.task_count) != options.task) continue;
+    if (static_cast<int>(chains[k] % options.task_count) != options.task) continue;
     if (!runnable.count(records[k].hash) || done_elsewhere.count(records[k].hash)) {
       ++skipped;
       continue;
@@ -139,7 +143,7 @@ class CampaignRun {
 
   CampaignRunSummary run() {
     take_share();
-    while (next_ < share_.size() || !active_.empty()) {
+    while (startable() || !active_.empty()) {
       if (const int signal = wakeup_.stop_signal()) {
         stop_all(signal);
         break;
@@ -153,6 +157,7 @@ class CampaignRun {
         wakeup_.wait(std::chrono::ceil<std::chrono::milliseconds>(next_beat() - Clock::now()));
     }
     publish_changes();  // an interrupted run's rows; a task with nothing to run
+    report_waiting();
     return summary_;
   }
 
@@ -166,6 +171,12 @@ class CampaignRun {
       done_elsewhere.insert(hashes.begin(), hashes.end());
     }
     share_ = task_share(records_, options_, runnable, done_elsewhere, summary_.already_done);
+    // Done points whose state a continued point may start from: here or elsewhere.
+    const auto done_here = done_point_hashes(options_.db_path);
+    done_.insert(done_here.begin(), done_here.end());
+    done_.insert(done_elsewhere.begin(), done_elsewhere.end());
+    for (std::size_t k = 0; k < share_.size(); ++k) share_index_.emplace(share_[k]->hash, k);
+    share_state_.assign(share_.size(), ShareState::waiting);
     if (options_.show_progress)
       fmt::print("campaign '{}': {} points, {} already done or running elsewhere, {} to run "
                  "here ({} at once)\n",
@@ -186,12 +197,94 @@ class CampaignRun {
     }
   }
 
+  // Points of the share in order, each once its chain lets it: a fresh point at once, a
+  // continued one when the point it continues from is done and has left its final state.
   void start_free_slots() {
-    while (next_ < share_.size() && static_cast<int>(active_.size()) < options_.jobs)
-      start(*share_[next_++]);
+    for (std::size_t k = 0; k < share_.size(); ++k) {
+      if (static_cast<int>(active_.size()) >= options_.jobs) return;
+      if (share_state_[k] != ShareState::waiting) continue;
+      const PointRecord& record = *share_[k];
+      const std::string& previous = record.point.continues_from;
+      if (previous.empty()) {
+        share_state_[k] = start(record) ? ShareState::started : ShareState::skipped;
+        continue;
+      }
+      const auto in_share = share_index_.find(previous);
+      const bool previous_waits = in_share != share_index_.end() &&
+                                  (share_state_[in_share->second] == ShareState::waiting ||
+                                   share_state_[in_share->second] == ShareState::started);
+      if (previous_waits) continue;  // its turn comes after the one before it
+      if (in_share != share_index_.end() && share_state_[in_share->second] == ShareState::failed) {
+        share_state_[k] = ShareState::failed;
+        fail_unstarted(record, fmt::format("not run: the point it continues from, {}, failed "
+                                           "in this run (rerun the campaign to retry both)",
+                                           previous));
+        continue;
+      }
+      if (!done_.count(previous)) continue;  // running elsewhere: report_waiting says so
+      std::error_code ec;
+      if (!fs::exists(work_root_ / previous / kFinalStateFile, ec)) {
+        share_state_[k] = ShareState::failed;
+        fail_unstarted(record, fmt::format("not run: the point it continues from, {}, is done "
+                                           "but its final state {} is missing from its folder "
+                                           "(another work folder?)",
+                                           previous, (work_root_ / previous / kFinalStateFile)
+                                                         .string()));
+        continue;
+      }
+      share_state_[k] = start(record) ? ShareState::started : ShareState::skipped;
+    }
   }
 
-  void start(const PointRecord& record) {
+  // Whether a point of the share waits for something this run will still decide: a
+  // fresh point, or one whose predecessor is done, or waiting, running or failed here.
+  bool startable() const {
+    for (std::size_t k = 0; k < share_.size(); ++k) {
+      if (share_state_[k] != ShareState::waiting) continue;
+      const std::string& previous = share_[k]->point.continues_from;
+      if (previous.empty() || done_.count(previous)) return true;
+      const auto in_share = share_index_.find(previous);
+      if (in_share == share_index_.end()) continue;
+      const ShareState before = share_state_[in_share->second];
+      if (before == ShareState::waiting || before == ShareState::started ||
+          before == ShareState::failed)
+        return true;
+    }
+    return false;
+  }
+
+  // A continued point never started: its run row says why (the chain it is part of).
+  void fail_unstarted(const PointRecord& record, const std::string& reason) {
+    RunStart run_start;
+    run_start.point_hash = record.hash;
+    run_start.campaign_id = campaign_id_;
+    run_start.workdir = (work_root_ / record.hash).string();
+    run_start.tool_version = kToolVersion;
+    run_start.git_revision = kGitRevision;
+    const auto run_id = store_.begin_run(run_start);
+    if (!run_id) return;
+    store_.fail_run(*run_id, reason);
+    ++summary_.failed;
+    unpublished_ = true;
+    if (options_.show_progress)
+      fmt::print("{} phi={:g}: FAILED: {}\n", record.hash, record.point.phi, reason);
+    std::fflush(stdout);
+  }
+
+  // Points left waiting for a point another orchestrator is running (the chain goes on
+  // when this campaign is run again after it).
+  void report_waiting() const {
+    if (!options_.show_progress || summary_.stop_signal) return;
+    for (std::size_t k = 0; k < share_.size(); ++k)
+      if (share_state_[k] == ShareState::waiting)
+        fmt::print("{} phi={:g}: not started: the point it continues from, {}, is running "
+                   "elsewhere; run the campaign again when it is done\n",
+                   share_[k]->hash, share_[k]->point.phi, share_[k]->point.continues_from);
+    std::fflush(stdout);
+  }
+
+  // False when the point turned out done or taken by another orchestrator.
+  bool start(const PointRecord& record) {
     const fs::path dir = work_root_ / record.hash;
     RunStart run_start;
     run_start.point_hash = record.hash;
@@ -202,7 +295,7 @@ class CampaignRun {
     const auto run_id = store_.begin_run(run_start);
     if (!run_id) {  // done or taken by a live orchestrator since we listed it
       ++summary_.already_done;
-      return;
+      return false;
     }
     // A retried point continues from its newest complete restart file if it has one (the
     // old log kept as run.part<k>.log); otherwise it starts from a clean folder: stale
@@ -221,6 +314,11 @@ class CampaignRun {
       fs::create_directories(dir);
       render_point_inputs(options_.template_dir, record.settings, record.point, dir.string(),
                           options_.restart_every_strain);
+      // A continued point starts from a copy of the one before's final state: a rerun of
+      // that point must not change what this one started from.
+      if (record.settings.continued)
+        fs::copy_file(work_root_ / record.point.continues_from / kFinalStateFile,
+                      dir / kPreviousStateFile, fs::copy_options::overwrite_existing);
     }
     write_point_file(dir, record.point);
     auto process = WorkerProcess::start(
@@ -230,8 +328,11 @@ class CampaignRun {
                        Clock::now(), LogProgress((dir / kRunLogFile).string())});
     unpublished_ = true;
     if (options_.show_progress)
-      fmt::print("[{}/{}] {} phi={:g}: started ({} particles, {})\n", started_,
+      fmt::print("[{}/{}] {} phi={:g}: started ({}{} particles, {})\n", started_,
                  share_.size(), record.hash, record.point.phi,
+                 record.settings.continued
+                     ? fmt::format("continues from {}, ", record.point.continues_from)
+                     : std::string(),
                  record.settings.n_large + record.settings.n_small,
                  // Under imposed stress the rate, hence the step count, is an output.
                  record.settings.control == ControlMode::stress
@@ -239,6 +340,7 @@ class CampaignRun {
                                    record.settings.target_stress, record.point.strain)
                      : fmt::format("{} shear steps", record.settings.run_steps));
     std::fflush(stdout);
+    return true;
   }
 
   // Stores what a worker leaves: a result, an interruption or a failure.
@@ -249,8 +351,15 @@ class CampaignRun {
                           !run_log.blocks.empty() && run_log.blocks.back().complete() &&
                           !run_log.error;
     std::string outcome;
+    ShareState& state = share_state_[share_index_.at(w.record.hash)];
+    state = ShareState::failed;
     if (complete) {
+      const std::size_t failed_before = summary_.failed;
       outcome = store_result(w, run_log, wall);
+      if (summary_.failed == failed_before) {
+        state = ShareState::done;
+        done_.insert(w.record.hash);
+      }
     } else if (exit.exited_normally && exit.exit_code == kWorkerInterrupted) {
       // Stopped by a signal (ours after a stop, or the scheduler's to the worker itself).
       const auto restart = newest_complete_restart(w.dir);
@@ -260,6 +369,7 @@ class CampaignRun {
                   : "interrupted before the shear run; a rerun starts it again";
       store_.fail_run(w.run_id, reason);
       ++summary_.interrupted;
+      state = ShareState::interrupted;
       outcome = "INTERRUPTED: " + reason;
     } else {
       const std::string reason = failure_reason(w.dir, exit);
@@ -332,6 +442,7 @@ class CampaignRun {
                                             "without stopping",
                                             signal, options_.stop_grace_seconds));
       ++summary_.interrupted;
+      share_state_[share_index_.at(w.record.hash)] = ShareState::interrupted;
     }
     active_.clear();
     unpublished_ = true;
@@ -417,7 +528,13 @@ class CampaignRun {
   bool unpublished_ = true;  // the campaign and its points, before any point starts
   WorkerWakeup wakeup_;      // SIGCHLD and the stop signals
   std::vector<const PointRecord*> share_;
-  std::size_t next_ = 0;     // of share_
+  // Where each point of the share stands in this run; a continued point waits for the one
+  // before it (point_chains.h).
+  // skipped: done or taken by another orchestrator after the share was listed.
+  enum class ShareState { waiting, started, done, failed, interrupted, skipped };
+  std::vector<ShareState> share_state_;
+  std::unordered_map<std::string, std::size_t> share_index_;  // hash -> index in share_
+  std::unordered_set<std::string> done_;  // done points: stored before or in this run
   std::size_t started_ = 0;
   std::vector<ActiveWorker> active_;
   Clock::time_point last_beat_ = Clock::now();

@@ -15,7 +15,8 @@ struct ArrayJobOptions {
   std::string db_path;             // absolute path of the main database
   std::string job_name = "rheo-campaign";
   std::string output_dir;          // where slurm-%A_%a.out go (absolute)
-  std::size_t points = 0;          // points of the campaign
+  std::size_t points = 0;          // shares of the campaign: points, or chains of points
+                                   // under warm starts (a task runs whole chains)
   std::size_t points_per_task = 1;
   int ranks_per_point = 1;         // --ntasks of each task
   std::string time_limit;          // HH:MM:SS or D-HH:MM:SS; empty: partition default
