@@ -91,6 +91,28 @@ inline double expm1_ratio(double x) {
   return x == 0.0 ? 1.0 : std::expm1(x) / x;
 }
 
+// volume_fraction PHI: the largest target (a face-centred crystal packs 0.7405; a random
+// packing jams near 0.64).
+inline constexpr double kMaxTargetVolumeFraction = 0.74;
+// A run that starts with phi0 / PHI within this of 1 is at the target already: the last
+// run's end reaches PHI to rounding (~1e-15), and its box then stays.
+inline constexpr double kVolumeFractionReached = 1e-12;
+
+// The strain rate of each box extent, d ln L / dt, that takes the volume fraction from
+// phi0 to phi over a time `duration` by an isotropic strain: ln(phi0 / phi) / (3 duration);
+// 0 when duration <= 0 or phi0 is phi already (kVolumeFractionReached).
+inline double volume_strain_rate(double phi0, double phi, double duration) {
+  if (!(duration > 0) || std::abs(phi0 / phi - 1.0) <= kVolumeFractionReached) return 0.0;
+  return std::log(phi0 / phi) / (3.0 * duration);
+}
+
+// The tilt after a time tau of shear at `rate` while every extent grows as exp(eps tau):
+// d(xy)/dt = eps xy + rate L_y with L_y = ly0 exp(eps tau) gives exp(eps tau) (xy0 +
+// rate ly0 tau), so xy / L_y grows at `rate` exactly.
+inline double dilated_tilt(double xy0, double ly0, double rate, double eps, double tau) {
+  return std::exp(eps * tau) * (xy0 + rate * ly0 * tau);
+}
+
 // A step program (`steps n f_1 g_1 ... f_n g_n`): segment k holds factor[k] times the base
 // target (rate or stress) until the path strain (the integral of |rate| dt) within it
 // reaches strain[k] (> 0); the last segment's target stays.
