@@ -44,7 +44,7 @@ constexpr int kRestartSize = 11;
 
 bool is_keyword(const char *word)
 {
-  for (const char *k : {"rate", "stress", "oscillate", "pressure", "steps"})
+  for (const char *k : {"rate", "stress", "oscillate", "pressure", "steps", "volume_fraction"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }
@@ -57,7 +57,8 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   if (narg < 7 || strcmp(arg[3], "every") != 0 || strcmp(arg[5], "stress_compute") != 0)
     error->all(FLERR, usage + "expected `fix ID all rheo/control every N stress_compute "
                               "CID rate R | stress S R0 T Rmax Rarrest | oscillate G0 W "
-                              "[pressure P T Emax phi_max] [steps n f_1 g_1 ... f_n g_n]`");
+                              "[pressure P T Emax phi_max] [steps n f_1 g_1 ... f_n g_n] "
+                              "[volume_fraction PHI]`");
   if (utils::is_integer(arg[4])) control_every_ = utils::inumeric(FLERR, arg[4], false, lmp);
   if (!utils::is_integer(arg[4]) || control_every_ <= 0)
     error->all(FLERR, usage + "every N must be a positive integer, got '{}'", arg[4]);
@@ -153,6 +154,16 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
         program_.strain.push_back(positive(iarg + 3 + 2 * k, "steps", g.c_str()));
       }
       iarg += 2 + 2 * n;
+    } else if (strcmp(arg[iarg], "volume_fraction") == 0) {
+      if (volume_mode_) error->all(FLERR, usage + "volume_fraction given twice");
+      need(iarg + 1, 1, "volume_fraction", "PHI");
+      target_phi_ = positive(iarg + 1, "volume_fraction", "PHI");
+      if (target_phi_ <= control::kMinVolumeFraction ||
+          target_phi_ > control::kMaxTargetVolumeFraction)
+        error->all(FLERR, usage + "volume_fraction PHI must lie in (0.05, 0.74], got '{}'",
+                   arg[iarg + 1]);
+      volume_mode_ = true;
+      iarg += 2;
     } else {
       error->all(FLERR, usage + "unknown keyword '{}'", arg[iarg]);
     }
@@ -164,6 +175,15 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
     error->all(FLERR, usage + "oscillate cannot be combined with pressure");
   if (oscillate_mode_ && !program_.factor.empty())
     error->all(FLERR, usage + "steps needs rate or stress, not oscillate");
+  // The isotropic strain is a closed form over one run at one constant rate.
+  auto refuse_with_volume = [&](bool given, const char *keyword, const char *why) {
+    if (volume_mode_ && given)
+      error->all(FLERR, usage + "volume_fraction cannot be combined with {} ({})", keyword, why);
+  };
+  refuse_with_volume(stress_mode_, "stress", "it needs a constant rate");
+  refuse_with_volume(oscillate_mode_, "oscillate", "it needs a constant rate");
+  refuse_with_volume(pressure_mode_, "pressure", "both change the box's size");
+  refuse_with_volume(!program_.factor.empty(), "steps", "it needs one rate over the run");
   for (size_t k = 0; k < program_.factor.size(); k++) {
     if (stress_mode_ && !(program_.factor[k] > 0))
       error->all(FLERR, usage + "steps f_{} must be positive under stress, got '{}'", k + 1,
@@ -186,9 +206,11 @@ FixRheoControl::FixRheoControl(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, nar
   if (!atom->radius_flag) error->all(FLERR, usage + "requires atom attribute radius (sphere)");
 
   // Like fix deform ... remap v: the box changes shape (xy) and, with a pressure target,
-  // size (y); atoms are not remapped (restart_pbc), flips migrate them (pre_exchange).
+  // size (y), with a volume fraction target size (x, y, z); atoms are not remapped
+  // (restart_pbc), flips migrate them (pre_exchange).
   box_change |= BOX_CHANGE_XY;
   if (pressure_mode_) box_change |= BOX_CHANGE_Y;
+  if (volume_mode_) box_change |= BOX_CHANGE_SIZE;
   no_change_box = 1;
   restart_global = 1;
   restart_pbc = 1;
@@ -256,6 +278,13 @@ void FixRheoControl::init()
     if (!restored_) tilt_t0_ = domain->xy;
     anchored_ = true;
   }
+  if (volume_mode_) {
+    // phi0 at this run's start (setup sums the particle volume only after init); eps = 0
+    // once phi is at PHI: the box then keeps its size and shears as `rate R` does.
+    sum_particle_volume();
+    eps_yy_ = control::volume_strain_rate(volume_fraction(), target_phi_,
+                                          (update->endstep - update->beginstep) * update->dt);
+  }
   if (oscillate_mode_) {
     // The rate at the run's start (fix deform's wiggle leaves h_rate 0 until its first
     // end_of_step).
@@ -271,12 +300,17 @@ void FixRheoControl::init()
                 controls() ? next_control_step(update->beginstep) : update->endstep);
 }
 
-void FixRheoControl::setup(int /*vflag*/)
+void FixRheoControl::sum_particle_volume()
 {
   double local = 0;
   for (int i = 0; i < atom->nlocal; i++)
     local += 4.0 / 3.0 * kPi * atom->radius[i] * atom->radius[i] * atom->radius[i];
   MPI_Allreduce(&local, &particle_volume_, 1, MPI_DOUBLE, MPI_SUM, world);
+}
+
+void FixRheoControl::setup(int /*vflag*/)
+{
+  sum_particle_volume();
   // The stress is tallied on the control steps only (as fix press/berendsen asks).
   if (controls()) pressure_compute_->addstep(next_control_step(update->ntimestep));
 }
@@ -303,15 +337,18 @@ double FixRheoControl::volume_fraction() const
 }
 
 // The box rates and the closed form from here: fix deform's ERATE (eps = 0) or, with L_y
-// moving at eps, d(xy)/dt = rate L_y with L_y = L_y0 exp(eps tau) (fix deform's TRATE).
+// moving at eps, d(xy)/dt = rate L_y with L_y = L_y0 exp(eps tau) (fix deform's TRATE),
+// or, with every extent moving at eps, d(xy)/dt = eps xy + rate L_y.
 void FixRheoControl::start_segment(bigint step, bigint horizon)
 {
   segment_.start_step = step;
   segment_.horizon_step = horizon;
   segment_.tilt = domain->xy;
-  segment_.ylo = domain->boxlo[1];
-  segment_.yhi = domain->boxhi[1];
-  const double ly = segment_.yhi - segment_.ylo;
+  for (int k = 0; k < 3; k++) {
+    segment_.lo[k] = domain->boxlo[k];
+    segment_.hi[k] = domain->boxhi[k];
+  }
+  const double ly = segment_.hi[1] - segment_.lo[1];
   const double delt = (horizon - step) * update->dt;
   // fix deform: tilt_stop = tilt_start + delt*rate*L_y, h_rate = (stop - start) / delt.
   segment_.tilt_stop = segment_.tilt + delt * rate_ * ly;
@@ -319,37 +356,42 @@ void FixRheoControl::start_segment(bigint step, bigint horizon)
     domain->h_rate[5] = (segment_.tilt_stop - segment_.tilt) / delt;
   else
     domain->h_rate[5] = rate_ * ly;
-  // The y extent moves by an affine remap of the positions (move_box), not as a flow:
-  // h_rate[1] stays 0 (docs/control.md, "Why the dilation is no flow").
+  // The extents move by an affine remap of the positions (move_box), not as a flow:
+  // h_rate[0..2] and h_ratelo stay 0 (docs/control.md, "Why the dilation is no flow").
   domain->h_rate[1] = 0.0;
   domain->h_ratelo[1] = 0.0;
 }
 
-// The segment's tilt and y bounds at this step (fix deform's ERATE, or TRATE in y).
-double FixRheoControl::segment_tilt(bigint step, double *ylo, double *yhi) const
+// The segment's tilt and box bounds at this step (fix deform's ERATE, or TRATE in y, or
+// TRATE in x, y and z with the tilt scaled along).
+double FixRheoControl::segment_tilt(bigint step, double *lo, double *hi) const
 {
   const Segment &s = segment_;
   const double tau = (step - s.start_step) * update->dt;
-  *ylo = domain->boxlo[1];
-  *yhi = domain->boxhi[1];
-  if (pressure_mode_ && eps_yy_ != 0.0) {
-    *ylo = 0.5 * (s.ylo + s.yhi) - 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
-    *yhi = 0.5 * (s.ylo + s.yhi) + 0.5 * ((s.yhi - s.ylo) * exp(eps_yy_ * tau));
+  for (int k = 0; k < 3; k++) {
+    lo[k] = domain->boxlo[k];
+    hi[k] = domain->boxhi[k];
   }
+  if (dilates())
+    for (int k = first_dilated(); k <= last_dilated(); k++) {
+      lo[k] = 0.5 * (s.lo[k] + s.hi[k]) - 0.5 * ((s.hi[k] - s.lo[k]) * exp(eps_yy_ * tau));
+      hi[k] = 0.5 * (s.lo[k] + s.hi[k]) + 0.5 * ((s.hi[k] - s.lo[k]) * exp(eps_yy_ * tau));
+    }
   if (eps_yy_ == 0.0) {
     double delta = step - s.start_step;
     if (delta != 0.0) delta /= s.horizon_step - s.start_step;
     return s.tilt + delta * (s.tilt_stop - s.tilt);
   }
-  return s.tilt + rate_ * (s.yhi - s.ylo) * tau * control::expm1_ratio(eps_yy_ * tau);
+  if (volume_mode_) return control::dilated_tilt(s.tilt, s.hi[1] - s.lo[1], rate_, eps_yy_, tau);
+  return s.tilt + rate_ * (s.hi[1] - s.lo[1]) * tau * control::expm1_ratio(eps_yy_ * tau);
 }
 
 void FixRheoControl::move_box(bigint step)
 {
-  double ylo, yhi;
-  const double tilt = segment_tilt(step, &ylo, &yhi);
-  set_tilt(tilt, ylo, yhi);
-  if (pressure_mode_ && eps_yy_ != 0.0) domain->h_rate[5] = rate_ * domain->yprd;
+  double lo[3], hi[3];
+  const double tilt = segment_tilt(step, lo, hi);
+  set_tilt(tilt, lo, hi);
+  if (dilates()) domain->h_rate[5] = rate_ * domain->yprd;
 }
 
 // The oscillation in closed form from t0, as fix deform's wiggle from its run's start:
@@ -358,7 +400,7 @@ void FixRheoControl::oscillate_box(bigint step)
 {
   const double phase = omega_ * time_since_t0(step);
   const double tilt_amplitude = amplitude_ * domain->yprd;
-  set_tilt(tilt_t0_ + tilt_amplitude * sin(phase), domain->boxlo[1], domain->boxhi[1]);
+  set_tilt(tilt_t0_ + tilt_amplitude * sin(phase), domain->boxlo, domain->boxhi);
   domain->h_rate[5] = omega_ * tilt_amplitude * cos(phase);
   rate_ = amplitude_ * omega_ * cos(phase);
   const double strain = amplitude_ * sin(phase);
@@ -367,13 +409,14 @@ void FixRheoControl::oscillate_box(bigint step)
   strain_ = strain;
 }
 
-// fix deform's end_of_step for xy (and y trate), in its order of operations, from the
-// tilt and y bounds for this step.
-void FixRheoControl::set_tilt(double tilt, double ylo, double yhi)
+// fix deform's end_of_step for xy (and trate), in its order of operations, from the
+// tilt and box bounds for this step.
+void FixRheoControl::set_tilt(double tilt, const double *lo, const double *hi)
 {
-  // Closest to the current tilt modulo the box length (it may have flipped since).
+  // Closest to the current tilt modulo the box length (it may have flipped since): this
+  // step's L_x, the period of the tilt in the box it goes with.
   const double *h = domain->h;
-  const double denom = domain->boxhi[0] - domain->boxlo[0];
+  const double denom = hi[0] - lo[0];
   const double current = h[5] / h[0];
   while (tilt / denom - current > 0.0) tilt -= denom;
   while (tilt / denom - current < 0.0) tilt += denom;
@@ -396,17 +439,20 @@ void FixRheoControl::set_tilt(double tilt, double ylo, double yhi)
     if (flip_) next_reneighbor = update->ntimestep + 1;
   }
 
-  if (pressure_mode_ && eps_yy_ != 0.0) {
-    // As fix deform's `remap x`, for y alone: each position keeps its fraction of L_y
-    // (so its fractional x in the tilted box too), the velocities stay.
-    const double old_ylo = domain->boxlo[1];
-    const double scale = (yhi - ylo) / (domain->boxhi[1] - old_ylo);
+  if (dilates()) {
+    // As fix deform's `remap x`, for y alone or for x, y and z: each position keeps its
+    // fraction of each moving extent (so its fractional coordinates in the box scaled
+    // with it), the velocities stay.
     double **x = atom->x;
     const int *mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (mask[i] & groupbit) x[i][1] = ylo + (x[i][1] - old_ylo) * scale;
-    domain->boxlo[1] = ylo;
-    domain->boxhi[1] = yhi;
+    for (int k = first_dilated(); k <= last_dilated(); k++) {
+      const double old_lo = domain->boxlo[k];
+      const double scale = (hi[k] - lo[k]) / (domain->boxhi[k] - old_lo);
+      for (int i = 0; i < atom->nlocal; i++)
+        if (mask[i] & groupbit) x[i][k] = lo[k] + (x[i][k] - old_lo) * scale;
+      domain->boxlo[k] = lo[k];
+      domain->boxhi[k] = hi[k];
+    }
   }
   domain->xy = tilt;
   domain->set_global_box();

@@ -9,7 +9,8 @@
        N = update the controller every N steps (the box moves every step)
        CID = a `compute pressure NULL pair`: sigma_xy = -P_xy and P_yy are read from it,
              at the control steps only
-       keyword = rate, stress or oscillate (exactly one), pressure, steps (optional)
+       keyword = rate, stress or oscillate (exactly one), pressure, steps,
+                 volume_fraction (optional)
          rate R                      constant shear rate R (1/time): d(xy)/dt = R L_y
          stress S R0 T Rmax Rarrest  hold sigma_xy = S (> 0), starting at rate R0, time
                                      constant T, rate cap Rmax, arrest below Rarrest
@@ -23,16 +24,23 @@
                                      < 0 reverses) or f_k S (f_k > 0) until the path
                                      strain (integral of |rate| dt) in it reaches g_k > 0;
                                      the last target then stays
+         volume_fraction PHI         with rate only: over each run, scale L_x, L_y, L_z
+                                     about the box centre by exp(eps tau), eps =
+                                     ln(phi0 / PHI) / (3 T), phi0 the volume fraction at
+                                     the run's start, T the run's time, so that phi = PHI
+                                     at its last step (PHI in (0.05, 0.74]); the strain
+                                     xy / L_y still grows at R (warm starts)
 
    Shears the box as `fix deform 1 xy erate R remap v` does: domain->h_rate[5] and
    h_ratelo carry the rate (lubricate/bmpoly's imposed flow, remapped and ghost
    velocities), the tilt flips as with `flip yes`. At a constant rate with no pressure
    target the box, and so the run, is fix deform's bit for bit. The y extent moves as
    `fix deform y trate ... remap x` would for y alone: the positions are remapped
-   affinely, h_rate[1] stays 0 (no dilational flow: docs/control.md).
+   affinely, h_rate[1] stays 0 (no dilational flow: docs/control.md). Under
+   volume_fraction all three extents move so, h_rate[0..2] stay 0, h_rate[5] = R L_y.
 
    Output (global vector, intensive, every step): [1] shear rate, [2] strain rate of
-   L_y, [3] volume fraction, [4] status (0 running, 1 arrested, 2 unreachable: rate
+   L_y (of each extent under volume_fraction), [3] volume fraction, [4] status (0 running, 1 arrested, 2 unreachable: rate
    at its cap, 3 volume fraction out of bounds), [5] signed shear strain since the fix
    was defined, [6] step program segment (0-based; 0 without steps), [7] path strain
    (integral of |rate| dt) since the fix was defined. A status other than 0 ends the run
@@ -73,20 +81,25 @@ class FixRheoControl : public Fix {
   struct Segment {
     bigint start_step = 0, horizon_step = 0;    // fix deform's beginstep, endstep
     double tilt = 0, tilt_stop = 0;             // xy at the start; at the horizon if eps = 0
-    double ylo = 0, yhi = 0;                    // y bounds at the start
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};    // box bounds at the start
   };
 
   void start_segment(bigint step, bigint horizon);
-  double segment_tilt(bigint step, double *ylo, double *yhi) const;
+  double segment_tilt(bigint step, double *lo, double *hi) const;
   void move_box(bigint step);
   void oscillate_box(bigint step);
-  void set_tilt(double tilt, double ylo, double yhi);
+  void set_tilt(double tilt, const double *lo, const double *hi);
   void next_program_segment(bigint step);
   double simulation_time(bigint step) const;
   double time_since_t0(bigint step) const;
   void control(bigint step);
   bigint next_control_step(bigint step) const;
   double volume_fraction() const;
+  void sum_particle_volume();
+  // The extents that move: y under pressure, x, y and z under volume_fraction.
+  bool dilates() const { return (pressure_mode_ || volume_mode_) && eps_yy_ != 0.0; }
+  int first_dilated() const { return volume_mode_ ? 0 : 1; }
+  int last_dilated() const { return volume_mode_ ? 2 : 1; }
   bool controls() const { return stress_mode_ || pressure_mode_; }
 
   int control_every_ = 1;
@@ -95,6 +108,9 @@ class FixRheoControl : public Fix {
   class Irregular *irregular_ = nullptr;
 
   bool stress_mode_ = false, pressure_mode_ = false, oscillate_mode_ = false;
+  // volume_fraction: the target PHI, reached at each run's end by an isotropic strain.
+  bool volume_mode_ = false;
+  double target_phi_ = 0;
   rheo::control::StressTarget stress_target_{};
   rheo::control::PressureTarget pressure_target_{};
 
@@ -110,7 +126,7 @@ class FixRheoControl : public Fix {
   rheo::control::StepPosition position_;
 
   double rate_ = 0;            // shear rate gamma_dot
-  double eps_yy_ = 0;          // d ln L_y / dt
+  double eps_yy_ = 0;          // d ln L_y / dt (and of L_x, L_z under volume_fraction)
   double strain_ = 0;          // signed shear strain, integral of the rate
   double path_strain_ = 0;     // integral of |rate| dt
   double time_at_cap_ = 0;
