@@ -40,11 +40,12 @@
    volume_fraction all three extents move so, h_rate[0..2] stay 0, h_rate[5] = R L_y.
 
    Output (global vector, intensive, every step): [1] shear rate, [2] strain rate of
-   L_y (of each extent under volume_fraction), [3] volume fraction, [4] status (0 running, 1 arrested, 2 unreachable: rate
-   at its cap, 3 volume fraction out of bounds), [5] signed shear strain since the fix
-   was defined, [6] step program segment (0-based; 0 without steps), [7] path strain
-   (integral of |rate| dt) since the fix was defined. A status other than 0 ends the run
-   as `fix halt ... error soft` does. Restart: the controller's state (rate, strain rate,
+   L_y (of each extent under volume_fraction), [3] volume fraction, [4] status (0
+   running, 1 arrested, 2 unreachable: rate at its cap, 3 volume fraction out of
+   bounds), [5] signed shear strain since the fix was defined, [6] step program
+   segment (0-based; 0 without steps), [7] path strain (integral of |rate| dt) since
+   the fix was defined. A status other than 0 ends the run as `fix halt ... error soft`
+   does. Restart: the controller's state (rate, strain rate,
    strains, time at the cap, status, time since t0 and the tilt at t0, segment).
 
    Registered at run time by rheo::register_styles().
