@@ -17,6 +17,15 @@ struct SteadyStateOptions {
   double trend_relative = 0.05;       // ... and when |slope * span| > this * |mean|
 };
 
+// The options of a run that starts from rest (a fresh packing), or from a sheared state (a
+// warm start, start "continue"): that one has no start-up to wait out, and MSER alone
+// places its cut (docs/numerics.md, "Warm starts").
+inline SteadyStateOptions steady_state_options(bool starts_sheared) {
+  SteadyStateOptions options;
+  if (starts_sheared) options.min_transient_strain = 0;
+  return options;
+}
+
 struct SteadyStateEstimate {
   std::size_t cut_index = 0;  // first retained sample
   double cut_strain = 0;      // strain of that sample

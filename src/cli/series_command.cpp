@@ -112,7 +112,13 @@ int series_command(const SeriesArgs& args) {
   control.volume_fraction = phi;
   if (stored && !stored->analysis_json.empty())
     control = analysis::run_rheology_from_json(stored->analysis_json, shear_rate, eta_f).control;
-  const auto run = analysis::analyse_run(series, control, eta_f);
+  // A continued point (start "continue") was analysed without the minimum transient.
+  const auto point_json = nlohmann::json::parse(stored_point_json(store, hash).value_or("{}"),
+                                                nullptr, false);
+  const auto run = analysis::analyse_run(
+      series, control, eta_f,
+      analysis::steady_state_options(point_json.is_object() &&
+                                     point_json.contains("continues_from")));
   const auto& ss = run.steady_state;
   // Under fix rheo/control each sample has its own strain and rate.
   std::vector<double> strain, eta_r;

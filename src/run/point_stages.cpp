@@ -250,7 +250,8 @@ int shear_stage(const DimensionlessPoint& point, const LammpsSettings& s, MPI_Co
         decision = 1;
       } else {
         const auto run =
-            analysis::analyse_run(series, run_control(point, s), s.fluid_viscosity);
+            analysis::analyse_run(series, run_control(point, s), s.fluid_viscosity,
+                                  steady_state_options(point));
         eta_r = run.quantities.eta_r.mean;
         rel_error = std::abs(run.quantities.eta_r.std_error / eta_r);
         const ChunkDecision next = decide_after_chunk(

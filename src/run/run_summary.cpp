@@ -141,6 +141,10 @@ analysis::RunControl run_control(const DimensionlessPoint& point,
   return control;
 }
 
+analysis::SteadyStateOptions steady_state_options(const DimensionlessPoint& point) {
+  return analysis::steady_state_options(!point.continues_from.empty());
+}
+
 namespace {
 
 // A protocol run (reversal, oscillation, steps): its own analysis (analysis/
@@ -186,7 +190,7 @@ PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& 
   if (settings.protocol != ShearProtocol::steady)
     return summarise_protocol_run(series, point, settings, contacts);
   const auto run = analysis::analyse_run(series, run_control(point, settings),
-                                         settings.fluid_viscosity);
+                                         settings.fluid_viscosity, steady_state_options(point));
   const auto& q = run.quantities;
   const auto& ss = run.steady_state;
 

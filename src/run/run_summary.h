@@ -7,6 +7,7 @@
 
 #include "run/log_parser.h"
 #include "analysis/run_control.h"
+#include "analysis/steady_state.h"
 #include "analysis/stress_series.h"
 #include "spec/dimensionless_point.h"
 #include "spec/lammps_settings.h"
@@ -43,6 +44,11 @@ ContactStatistics contact_statistics(const ParsedLog& run_log, const LammpsSetti
 // What the point's rheometer held, for the analysis (analysis/run_control.h): the mode, the
 // imposed rate (stress: the rate scale sigma/eta_f), the target and the fixed phi.
 analysis::RunControl run_control(const DimensionlessPoint& point, const LammpsSettings& settings);
+
+// How the point's steady state is found: after at least 1 strain of a start from rest; a
+// continued point (start "continue") starts sheared, so MSER alone places its cut
+// (docs/numerics.md, "Warm starts").
+analysis::SteadyStateOptions steady_state_options(const DimensionlessPoint& point);
 
 PointResult summarise_run(const StressSeries& series, const DimensionlessPoint& point,
                           const LammpsSettings& settings,
