@@ -236,7 +236,7 @@ TEST(WarmStartSpec, AContinuedPointRendersItsApproachAndReadsItsState) {
       << approach;
   EXPECT_NE(approach.find("write_restart state.start noinit"), std::string::npos);
   const std::string run = read_text(folder / kRunInputFile);
-  EXPECT_NE(run.find("\nread_restart state.start\n"), std::string::npos);
+  EXPECT_NE(run.find("\nbox tilt large\nread_restart state.start\n"), std::string::npos);
   EXPECT_EQ(run.find("read_data"), std::string::npos);
   // The first point of the chain creates its packing and reads it as the seed does.
   const auto head = dir.path() / "head";

@@ -38,6 +38,10 @@ std::string compress_command(const LammpsSettings& s) {
       real(s.k_n), real(s.k_t), l, l, l, s.compress_steps, s.settle_steps);
 }
 
+// A continued point's in.run reads the approach's state; like in.approach it accepts a
+// tilt just past L_x/2 (a flip due at the next step, when the state was written).
+constexpr const char* kContinuedReadState = "box tilt large\nread_restart state.start";
+
 bool is_plain_number(const std::string& text) {
   static const std::regex number(R"(-?[0-9]+(\.[0-9]*)?([eE][-+]?[0-9]+)?)");
   return std::regex_match(text, number);
@@ -70,7 +74,7 @@ bool is_generated_line(const std::string& name, const std::string& text) {
   if (name == "pair_commands") return is_pair_commands(text);
   if (name == "newton") return text == "off" || text == "on";
   if (name == "read_state_command")
-    return text == "read_data data.file" || text == "read_restart state.start";
+    return text == "read_data data.file" || text == kContinuedReadState;
   if (name == "approach_fix_command") return is_approach_fix_command(text);
   return false;
 }
@@ -132,7 +136,7 @@ std::map<std::string, std::string> template_values(const LammpsSettings& s,
       {"run_dump_command", dump_command(point.dump_every, "run.dump")},
       {"restart_command",
        restart_command(restart_every_steps(s, kDefaultRestartEveryStrain))},
-      {"read_state_command", s.continued ? "read_restart state.start" : "read_data data.file"},
+      {"read_state_command", s.continued ? kContinuedReadState : "read_data data.file"},
       {"approach_fix_command", approach_fix_command(s, point)},
       {"approach_steps", integer(s.approach_steps)},
   };
