@@ -61,6 +61,9 @@ TEST(WarmStartSpec, EachPointContinuesFromTheOneBeforeInTheSweepList) {
   EXPECT_EQ(points[0].chain_phi, 0);
   EXPECT_EQ(points[1].chain_phi, 0.5);
   EXPECT_EQ(points[2].chain_phi, 0.5);
+  EXPECT_EQ(points[0].previous_phi, 0);
+  EXPECT_EQ(points[1].previous_phi, 0.5);
+  EXPECT_EQ(points[2].previous_phi, 0.53);
   for (const auto& p : points) EXPECT_EQ(p.start, StartMode::continued);
 }
 
@@ -155,9 +158,19 @@ TEST(WarmStartSpec, AContinuedPointHasItsChainsParticlesAndAnApproach) {
   fresh.continues_from.clear();
   fresh.chain_phi = 0;
   EXPECT_NE(map_to_lammps(fresh).n_large, head.n_large);
-  // The approach: kDefaultApproachStrain at the point's rate and timestep.
+  // The approach from 0.53 to 0.55: |ln(0.55/0.53)| / kApproachVolumeRate = 0.370 strain
+  // at the point's rate and timestep; a small step still takes kMinApproachStrain.
+  EXPECT_EQ(points[2].previous_phi, 0.53);
+  EXPECT_NEAR(default_approach_strain(points[2]), std::log(0.55 / 0.53) / 0.1, 1e-12);
   EXPECT_EQ(next.approach_steps,
-            std::llround(kDefaultApproachStrain / (next.shear_rate * next.timestep)));
+            std::llround(std::log(0.55 / 0.53) / 0.1 / (next.shear_rate * next.timestep)));
+  DimensionlessPoint small_step = points[2];
+  small_step.previous_phi = 0.549;
+  EXPECT_EQ(default_approach_strain(small_step), kMinApproachStrain);
+  // Down the chain (a dilation) the same rule holds.
+  DimensionlessPoint down = points[2];
+  down.previous_phi = 0.58;
+  EXPECT_NEAR(default_approach_strain(down), std::log(0.58 / 0.55) / 0.1, 1e-12);
   Json custom = chain_spec();
   custom["base"]["approach_strain"] = 0.5;
   const LammpsSettings slow = map_to_lammps(points_of(custom)[1]);
@@ -218,6 +231,7 @@ TEST(WarmStartSpec, ThePointFileKeepsTheLink) {
   const DimensionlessPoint back = read_point_file(dir.path());
   EXPECT_EQ(back.continues_from, points[2].continues_from);
   EXPECT_EQ(back.chain_phi, points[2].chain_phi);
+  EXPECT_EQ(back.previous_phi, points[2].previous_phi);
   EXPECT_EQ(point_hash(back), point_hash(points[2]));
 }
 

@@ -126,6 +126,12 @@ int convergence_command(const ConvergenceArgs& args) {
     throw InputError("--point", args.point,
                      fmt::format("not an index 0..{} or a point hash of {}", points.size() - 1,
                                  args.spec_path));
+  // A rung is a one-point campaign: it has no neighbour to continue from.
+  if (chosen->start == StartMode::continued)
+    throw InputError("--point", args.point,
+                     "is a warm start (start \"continue\"): a ladder's rungs are one-point "
+                     "campaigns with no neighbour to continue from; check the numerics on "
+                     "the same point with start \"fresh\"");
   check_writable_db_path(args.db_path);
   if (!args.plot.empty()) check_output_file("--plot", args.plot);
   const int jobs = bounded_jobs(args.jobs, 1, "--jobs");

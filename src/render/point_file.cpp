@@ -32,6 +32,7 @@ DimensionlessPoint read_point_file(const std::filesystem::path& dir) {
   // A continued point's link and particle count (not spec keys: the chain sets them).
   if (json.contains("continues_from")) point.continues_from = json["continues_from"].get<std::string>();
   if (json.contains("chain_phi")) point.chain_phi = json["chain_phi"].get<double>();
+  if (json.contains("previous_phi")) point.previous_phi = json["previous_phi"].get<double>();
   return point;
 }
 

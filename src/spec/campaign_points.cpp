@@ -649,14 +649,17 @@ class ChainLinker {
     if (end != ends_.end()) {
       point.continues_from = end->second.hash;
       point.chain_phi = end->second.first_phi;
+      point.previous_phi = end->second.phi;
     }
-    ends_[key] = {point_hash(point), point.chain_phi != 0 ? point.chain_phi : point.phi};
+    ends_[key] = {point_hash(point), point.chain_phi != 0 ? point.chain_phi : point.phi,
+                  point.phi};
   }
 
  private:
   struct ChainEnd {
     std::string hash;
     double first_phi;
+    double phi;
   };
   std::size_t axis_;
   std::map<std::pair<int, std::vector<std::size_t>>, ChainEnd> ends_;

@@ -65,9 +65,10 @@ struct DimensionlessPoint {
   // chain key form a chain: the first creates its packing, each later one starts from the
   // final state of the one before (continues_from), with the first one's particles.
   StartMode start = StartMode::fresh;
-  double approach_strain = 0;   // chain along phi: strain of the compression; 0 = default
+  double approach_strain = 0;   // chain along phi: strain of the compression; 0 = by rate
   std::string continues_from;   // hash of the point this one starts from; empty: creates
   double chain_phi = 0;         // phi of the chain's first point (sets N); 0 = own phi
+  double previous_phi = 0;      // phi of the point it continues from (the approach's start)
 };
 
 }  // namespace rheo

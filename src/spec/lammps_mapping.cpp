@@ -40,6 +40,12 @@ std::vector<ProgramStep> program_steps(const DimensionlessPoint& point) {
   return steps;
 }
 
+double default_approach_strain(const DimensionlessPoint& point) {
+  if (!(point.previous_phi > 0)) return 0;
+  return std::max(kMinApproachStrain,
+                  std::abs(std::log(point.phi / point.previous_phi)) / kApproachVolumeRate);
+}
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   LammpsSettings s;  // a, rho, k_n keep their seed values
   const double a = s.radius_small;
@@ -196,13 +202,12 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
     }
   }
 
-  // A continued point's approach: along phi (the only chain whose points' phi differ from
-  // their first's), the compression's steps at the point's rate; along a target, none (the
-  // state is passed on as it is).
+  // A continued point's approach: along phi, the compression's steps at the point's rate;
+  // along a target, none (the state is passed on as it is).
   s.continued = !point.continues_from.empty();
-  if (s.continued && point.chain_phi != point.phi) {
-    const double strain =
-        point.approach_strain > 0 ? point.approach_strain : kDefaultApproachStrain;
+  if (s.continued && point.previous_phi != point.phi) {
+    const double strain = point.approach_strain > 0 ? point.approach_strain
+                                                    : default_approach_strain(point);
     s.approach_steps = std::max<std::int64_t>(1, saturating_round(strain / strain_per_step));
   }
 

@@ -84,9 +84,15 @@ inline constexpr double kMaxAdhesionOverlap = 0.01;
 
 // Warm starts (docs/numerics.md, "Warm starts"): a point continued along phi is brought
 // from its predecessor's phi to its own by an isotropic affine compression (or dilation)
-// under shear over this strain, unless approach_strain says otherwise. At 0.2 a step of
-// 0.03 in phi near 0.55 compresses at about a quarter of the shear rate.
-inline constexpr double kDefaultApproachStrain = 0.2;
+// under shear, |d ln V| per unit shear strain at most kApproachVolumeRate, over at least
+// kMinApproachStrain, unless approach_strain says otherwise. Measured at phi 0.40 -> 0.45
+// (N 162, 8 replicas): at 0.59 per strain the point's eta_r stayed 3 s.e. above the cold
+// one's for the whole run; at 0.1 it agreed.
+inline constexpr double kApproachVolumeRate = 0.1;
+inline constexpr double kMinApproachStrain = 0.1;
+// The approach strain of a continued point along phi without approach_strain; 0 for a
+// point that continues from none.
+double default_approach_strain(const DimensionlessPoint& point);
 
 // Number of steps of a step program: the last may be shorter than step_strain.
 std::int64_t program_step_count(const DimensionlessPoint& point);

@@ -79,6 +79,7 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   if (p.approach_strain != 0) all["approach_strain"] = canonical_real(p.approach_strain);
   if (!p.continues_from.empty()) all["continues_from"] = fmt::format("\"{}\"", p.continues_from);
   if (p.chain_phi != 0) all["chain_phi"] = canonical_real(p.chain_phi);
+  if (p.previous_phi != 0) all["previous_phi"] = canonical_real(p.previous_phi);
   std::string text = "{";
   for (const auto& [key, value] : all) {
     if (text.size() > 1) text += ',';
@@ -148,6 +149,7 @@ nlohmann::json point_to_json(const DimensionlessPoint& p) {
   j["replica"] = p.replica;
   if (!p.continues_from.empty()) j["continues_from"] = p.continues_from;
   if (p.chain_phi != 0) j["chain_phi"] = p.chain_phi;
+  if (p.previous_phi != 0) j["previous_phi"] = p.previous_phi;
   return j;
 }
 

@@ -24,8 +24,8 @@ std::string fnv1a_64_hex(const std::string& text);
 // or heads its chain (a chain's link is no spec key: the spec's order makes it).
 nlohmann::ordered_json point_to_spec_base(const DimensionlessPoint& point);
 
-// The same fields as a JSON object, plus replica and a continued point's continues_from
-// and chain_phi (for storage and display; not canonical).
+// The same fields as a JSON object, plus replica and a continued point's continues_from,
+// chain_phi and previous_phi (for storage and display; not canonical).
 nlohmann::json point_to_json(const DimensionlessPoint& point);
 
 }  // namespace rheo
