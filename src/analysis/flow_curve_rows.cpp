@@ -76,6 +76,8 @@ std::vector<FlowCurvePoint> group_replicas(const std::vector<StoredRun>& runs) {
     p.row.control = first.control;
     p.row.target = first.target;
     p.row.eta_f = first.eta_f;
+    p.history_group = first.history_group;
+    p.continued = first.continued;
     keyed.emplace_back(key, std::move(p));
   }
   std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {

@@ -16,6 +16,8 @@ namespace rheo::analysis {
 struct StoredRun {
   std::string point_hash;
   std::string replica_group;  // equal for the replicas of one physical point
+  std::string history_group;  // equal for points that differ only in their start history
+  bool continued = false;     // a warm start: it continues from a neighbour's state
   int replica = 0;
   double phi = 0;
   double shear_rate = 0;
@@ -49,6 +51,8 @@ struct FlowCurvePoint {
   std::vector<std::string> point_hashes;  // every replica, by replica index, then hash
   std::vector<LeftOutReplica> left_out;   // replicas with a biased mean, not in row's mean
   std::vector<InflatedReplica> inflated;  // used replicas whose error was inflated
+  std::string history_group;              // the replicas' (StoredRun::history_group)
+  bool continued = false;                 // its replicas continue from a neighbour's state
 };
 
 // Groups by replica_group; a point hash seen twice (a point shared by two campaigns) counts

@@ -27,11 +27,23 @@ std::string without(std::string_view point_json, std::initializer_list<const cha
 }  // namespace
 
 std::string replica_group_key(std::string_view point_json) {
-  return without(point_json, {"seed", "replica", "dump_every"});
+  return without(point_json, {"seed", "replica", "dump_every", "continues_from"});
+}
+
+std::string history_group_key(std::string_view point_json) {
+  nlohmann::json j = parse_object(point_json, "point_json");
+  for (const char* key : {"seed", "replica", "dump_every", "continues_from", "start",
+                          "chain_phi", "previous_phi"})
+    j.erase(key);
+  // A steady run's mean is the same quantity whatever its length and stopping rule.
+  if (!j.contains("protocol"))
+    for (const char* key : {"strain", "target_error", "max_strain"}) j.erase(key);
+  return j.dump();
 }
 
 std::string flow_curve_key(std::string_view point_json) {
-  return without(point_json, {"seed", "replica", "dump_every", "phi"});
+  return without(point_json, {"seed", "replica", "dump_every", "phi", "continues_from",
+                              "chain_phi", "previous_phi"});
 }
 
 std::vector<std::string> differing_keys(const std::vector<std::string>& flow_curve_keys) {

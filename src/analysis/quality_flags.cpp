@@ -8,7 +8,8 @@ namespace {
 
 constexpr QualityFlag kAllFlags[] = {QualityFlag::kNoPlateau, QualityFlag::kErrorUncertain,
                                      QualityFlag::kSoftContacts, QualityFlag::kInertia,
-                                     QualityFlag::kFewParticles, QualityFlag::kArrested};
+                                     QualityFlag::kFewParticles, QualityFlag::kArrested,
+                                     QualityFlag::kHistoryDependent};
 
 bool above(double value, double threshold) { return std::isfinite(value) && value > threshold; }
 
@@ -50,6 +51,7 @@ std::string to_string(QualityFlag flag) {
     case QualityFlag::kInertia: return "inertia";
     case QualityFlag::kFewParticles: return "few_particles";
     case QualityFlag::kArrested: return "arrested";
+    case QualityFlag::kHistoryDependent: return "history_dependent";
   }
   return "unknown";
 }

@@ -17,6 +17,10 @@ enum class QualityFlag {
   kFewParticles,    // "few_particles": a/L > 0.1
   kArrested,        // "arrested": under imposed stress the flow stopped (the stress is
                     // below the packing's yield stress); the rate's mean is no flow state
+  kHistoryDependent,  // "history_dependent": a flow-curve row disagrees (> 2 combined s.e.)
+                      // with a row of the same point reached by another history (warm
+                      // starts up or down a chain, or a fresh start): hysteresis, set by
+                      // the flow-curve report (history_check.h), never stored per run
 };
 
 using QualityFlags = std::set<QualityFlag>;

@@ -29,6 +29,7 @@
 #include "analysis/flow_curve_rows.h"
 #include "analysis/flow_curve_table.h"
 #include "analysis/gnuplot_figure.h"
+#include "analysis/history_check.h"
 #include "analysis/plots.h"
 #include "analysis/point_keys.h"
 #include "analysis/viscosity_fits.h"
@@ -75,6 +76,24 @@ std::vector<std::string> selection_warnings(const FlowCurveSelection& selection,
     warnings.push_back(fmt::format("{} {} point(s) not shown (only done points are)", n, status));
   }
   return warnings;
+}
+
+// Warm starts (docs/numerics.md): rows whose points continue from a neighbour's state,
+// whose errors correlate along the chain, and rows of one point reached two ways that
+// disagree (flagged history_dependent, so left out of the fits unless --include-flagged).
+void history_warnings(std::vector<FlowCurvePoint>& points, std::vector<std::string>* warnings) {
+  std::size_t continued = 0;
+  for (const auto& p : points) continued += p.continued ? 1 : 0;
+  if (continued > 0)
+    warnings->push_back(fmt::format(
+        "{} of {} row(s) continue from a neighbour's sheared state (warm starts): the errors "
+        "of neighbouring points of one chain correlate (docs/numerics.md, \"Warm starts\"); "
+        "the fit treats them as independent",
+        continued, points.size()));
+  const auto disagreements = analysis::history_disagreements(points);
+  analysis::flag_history_dependence(points, disagreements);
+  for (const auto& d : disagreements)
+    warnings->push_back(analysis::history_disagreement_text(points, d));
 }
 
 analysis::NormalStress normal_stress(const FlowCurveArgs& args, ControlMode mode) {
@@ -261,6 +280,7 @@ int flow_curve_command(const FlowCurveArgs& args) {
   report.n_runs = selection.runs.size();
   report.points = analysis::group_replicas(selection.runs);
   report.warnings = selection_warnings(selection, mode);
+  history_warnings(report.points, &report.warnings);
   const auto& points = report.points;
   const std::vector<FlowCurveRow> rows = analysis::flow_curve_rows(points);
 

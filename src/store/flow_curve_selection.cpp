@@ -81,6 +81,8 @@ analysis::StoredRun stored_run(const std::vector<QueryValue>& row,
   run.flags = analysis::parse_quality_flags(text_value(row[5]).value_or(""));
   const std::string point_json = text_value(row[6]).value_or("{}");
   run.replica_group = analysis::replica_group_key(point_json);
+  run.history_group = analysis::history_group_key(point_json);
+  run.continued = point_json.find("\"continues_from\"") != std::string::npos;
   run.eta_f = eta_f;
   read_control(point_json, run);
   (*curve_key_of)[run.point_hash] = analysis::flow_curve_key(point_json);
