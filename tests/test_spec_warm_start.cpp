@@ -158,19 +158,22 @@ TEST(WarmStartSpec, AContinuedPointHasItsChainsParticlesAndAnApproach) {
   fresh.continues_from.clear();
   fresh.chain_phi = 0;
   EXPECT_NE(map_to_lammps(fresh).n_large, head.n_large);
-  // The approach from 0.53 to 0.55: |ln(0.55/0.53)| / kApproachVolumeRate = 0.370 strain
-  // at the point's rate and timestep; a small step still takes kMinApproachStrain.
+  // The approach from 0.50 to 0.55: |ln(0.55/0.50)| / kApproachVolumeRate = 0.191 strain
+  // at the point's rate and timestep; a small step (0.53 -> 0.55) still takes
+  // kMinApproachStrain.
   EXPECT_EQ(points[2].previous_phi, 0.53);
-  EXPECT_NEAR(default_approach_strain(points[2]), std::log(0.55 / 0.53) / 0.1, 1e-12);
+  EXPECT_EQ(default_approach_strain(points[2]), kMinApproachStrain);
   EXPECT_EQ(next.approach_steps,
-            std::llround(std::log(0.55 / 0.53) / 0.1 / (next.shear_rate * next.timestep)));
-  DimensionlessPoint small_step = points[2];
-  small_step.previous_phi = 0.549;
-  EXPECT_EQ(default_approach_strain(small_step), kMinApproachStrain);
+            std::llround(kMinApproachStrain / (next.shear_rate * next.timestep)));
+  DimensionlessPoint big_step = points[2];
+  big_step.previous_phi = 0.50;
+  EXPECT_NEAR(default_approach_strain(big_step), std::log(0.55 / 0.50) / kApproachVolumeRate,
+              1e-12);
   // Down the chain (a dilation) the same rule holds.
   DimensionlessPoint down = points[2];
-  down.previous_phi = 0.58;
-  EXPECT_NEAR(default_approach_strain(down), std::log(0.58 / 0.55) / 0.1, 1e-12);
+  down.previous_phi = 0.65;
+  EXPECT_NEAR(default_approach_strain(down), std::log(0.65 / 0.55) / kApproachVolumeRate,
+              1e-12);
   Json custom = chain_spec();
   custom["base"]["approach_strain"] = 0.5;
   const LammpsSettings slow = map_to_lammps(points_of(custom)[1]);
