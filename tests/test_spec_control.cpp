@@ -12,6 +12,7 @@
 #include "spec/campaign_spec.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
+#include "spec_error_check.h"
 
 namespace rheo {
 namespace {
@@ -34,17 +35,7 @@ Json pressure_spec() {
   return j;
 }
 
-void expect_error(const Json& spec, const std::string& field, const std::string& value,
-                  const std::string& message_part) {
-  try {
-    parse_campaign_spec(spec.dump());
-    ADD_FAILURE() << "no error for " << spec.dump();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field) << e.what();
-    EXPECT_EQ(e.value(), value) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
+using test::expect_spec_error;
 
 TEST(SpecControl, EachModeParses) {
   EXPECT_EQ(parse_campaign_spec(rate_spec().dump()).base.control, ControlMode::rate);
@@ -65,47 +56,47 @@ TEST(SpecControl, RatePointsKeepTheirHash) {
 TEST(SpecControl, UnknownModeIsRefused) {
   Json j = rate_spec();
   j["base"]["control"] = "strain";
-  expect_error(j, "base.control", "\"strain\"", "must be one of \"rate\", \"stress\"");
+  expect_spec_error(j, "base.control", "\"strain\"", "must be one of \"rate\", \"stress\"");
   j["base"]["control"] = 1;
-  expect_error(j, "base.control", "1", "must be one of");
+  expect_spec_error(j, "base.control", "1", "must be one of");
 }
 
 TEST(SpecControl, MissingTargetIsRefused) {
   Json j = pressure_spec();
   j["base"].erase("viscous_number");
-  expect_error(j, "base.viscous_number", "(missing)", "with control \"pressure\"");
+  expect_spec_error(j, "base.viscous_number", "(missing)", "with control \"pressure\"");
   j = stress_spec();
   j["base"].erase("stress_stokes_number");
-  expect_error(j, "base.stress_stokes_number", "(missing)", "with control \"stress\"");
+  expect_spec_error(j, "base.stress_stokes_number", "(missing)", "with control \"stress\"");
   j = rate_spec();
   j["base"].erase("stiffness_number");
-  expect_error(j, "base.stiffness_number", "(missing)", "required key 'stiffness_number'");
+  expect_spec_error(j, "base.stiffness_number", "(missing)", "required key 'stiffness_number'");
 }
 
 TEST(SpecControl, ZeroOrNegativeTargetIsRefused) {
   for (double bad : {0.0, -1e-3}) {
     Json j = pressure_spec();
     j["base"]["viscous_number"] = bad;
-    expect_error(j, "base.viscous_number", Json(bad).dump(), "must be > 0");
+    expect_spec_error(j, "base.viscous_number", Json(bad).dump(), "must be > 0");
     j = stress_spec();
     j["base"]["stress_stiffness_number"] = bad;
-    expect_error(j, "base.stress_stiffness_number", Json(bad).dump(), "must be > 0");
+    expect_spec_error(j, "base.stress_stiffness_number", Json(bad).dump(), "must be > 0");
   }
 }
 
 TEST(SpecControl, TargetOfAnotherModeIsRefused) {
   Json j = rate_spec();
   j["base"]["viscous_number"] = 0.01;
-  expect_error(j, "base.viscous_number", "0.01", "is a target of control \"pressure\"");
+  expect_spec_error(j, "base.viscous_number", "0.01", "is a target of control \"pressure\"");
   j = stress_spec();
   j["base"]["stiffness_number"] = 1e-5;
-  expect_error(j, "base.stiffness_number", "1e-05",
+  expect_spec_error(j, "base.stiffness_number", "1e-05",
                "is a target of control \"rate\" or \"pressure\", not of this point's control "
                "\"stress\"");
   // Swept: the point whose mode does not use the key is named through its sweep entry.
   j = pressure_spec();
   j["sweep"]["control"] = {"pressure", "rate"};
-  expect_error(j, "base.viscous_number", "0.01", "not of this point's control \"rate\"");
+  expect_spec_error(j, "base.viscous_number", "0.01", "not of this point's control \"rate\"");
 }
 
 TEST(SpecControl, TargetsAreSweepable) {

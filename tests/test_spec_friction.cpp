@@ -17,6 +17,7 @@
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
 #include "spec/repulsion_coefficients.h"
+#include "spec_error_check.h"
 #include "spec_render_check.h"
 
 namespace rheo {
@@ -39,17 +40,7 @@ Json stress_spec(const char* model) {
   return j;
 }
 
-void expect_error(const Json& spec, const std::string& field, const std::string& value,
-                  const std::string& message_part) {
-  try {
-    parse_campaign_spec(spec.dump());
-    ADD_FAILURE() << "no error for " << spec.dump();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field) << e.what();
-    EXPECT_EQ(e.value(), value) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
+using test::expect_spec_error;
 
 DimensionlessPoint base_of(const Json& spec) { return parse_campaign_spec(spec.dump()).base; }
 
@@ -85,26 +76,26 @@ TEST(SpecFriction, ConstantPointsKeepTheirHash) {
 }
 
 TEST(SpecFriction, RatiosBelongToTheirModelAndControl) {
-  expect_error(rate_spec("constant"), "base.rate_ratio", "0.5",
+  expect_spec_error(rate_spec("constant"), "base.rate_ratio", "0.5",
                "set friction_model to \"critical_load\" or \"repulsion\"");
   Json j = stress_spec("critical_load");
   j["base"].erase("stress_ratio");
-  expect_error(j, "base.stress_ratio", "(missing)", "under control \"stress\"");
+  expect_spec_error(j, "base.stress_ratio", "(missing)", "under control \"stress\"");
   j = stress_spec("critical_load");
   j["base"]["rate_ratio"] = 1;
-  expect_error(j, "base.rate_ratio", "1", "uses 'stress_ratio'");
+  expect_spec_error(j, "base.rate_ratio", "1", "uses 'stress_ratio'");
   j = rate_spec("critical_load");
   j["base"]["repulsion_length"] = 0.05;
-  expect_error(j, "base.repulsion_length", "0.05", "of friction_model \"repulsion\"");
+  expect_spec_error(j, "base.repulsion_length", "0.05", "of friction_model \"repulsion\"");
   j = rate_spec("repulsion");
   j["base"]["control"] = "pressure";
   j["base"]["viscous_number"] = 0.01;
-  expect_error(j, "base.friction_model", "\"repulsion\"", "not \"pressure\"");
+  expect_spec_error(j, "base.friction_model", "\"repulsion\"", "not \"pressure\"");
   j = rate_spec("critical");
-  expect_error(j, "base.friction_model", "\"critical\"", "must be one of \"constant\"");
+  expect_spec_error(j, "base.friction_model", "\"critical\"", "must be one of \"constant\"");
   j = rate_spec("repulsion");
   j["base"]["repulsion_length"] = 2;
-  expect_error(j, "base.repulsion_length", "2", "must be > 0 and <= 1");
+  expect_spec_error(j, "base.repulsion_length", "2", "must be > 0 and <= 1");
 }
 
 TEST(SpecFriction, RepulsionStifferThanContactsIsRefused) {
@@ -113,7 +104,7 @@ TEST(SpecFriction, RepulsionStifferThanContactsIsRefused) {
   j["base"]["rate_ratio"] = 1e-4;
   const LammpsSettings s = map_to_lammps(base_of(rate_spec("repulsion")));
   ASSERT_GT(s.repulsion_force / s.repulsion_length * 5000, kMaxRepulsionStiffness * s.k_n);
-  expect_error(j, "base.rate_ratio", "0.0001", "exceeds 0.5 k_n");
+  expect_spec_error(j, "base.rate_ratio", "0.0001", "exceeds 0.5 k_n");
 }
 
 TEST(SpecFriction, PairLinesPerModel) {
@@ -191,15 +182,15 @@ TEST(SpecContactExtras, RollingAndAdhesionLines) {
 TEST(SpecContactExtras, Refusals) {
   Json j = stress_spec("critical_load");
   j["base"]["rolling_friction"] = 0.1;
-  expect_error(j, "base.rolling_friction", "0.1", "has none");
+  expect_spec_error(j, "base.rolling_friction", "0.1", "has none");
   j = stress_spec("constant");
   j["base"].erase("stress_ratio");
   j["base"]["adhesion_ratio"] = 1e4;  // F_a / k_n beyond 0.01 a
-  expect_error(j, "base.adhesion_ratio", "10000", "bond overlap");
+  expect_spec_error(j, "base.adhesion_ratio", "10000", "bond overlap");
   j = stress_spec("constant");
   j["base"].erase("stress_ratio");
   j["base"]["adhesion_ratio"] = -1;
-  expect_error(j, "base.adhesion_ratio", "-1", "must be >= 0");
+  expect_spec_error(j, "base.adhesion_ratio", "-1", "must be >= 0");
   EXPECT_FALSE(is_pair_commands("pair_style hybrid/overlay granular lubricate/bmpoly 0.1 1 1 "
                                 "0.001 0.05 1 0 cohesion 1\npair_coeff * * cohesion 1 ${x}"));
 }

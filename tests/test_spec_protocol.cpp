@@ -11,6 +11,7 @@
 #include "spec/campaign_spec.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
+#include "spec_error_check.h"
 #include "spec_render_check.h"
 
 namespace rheo {
@@ -46,17 +47,7 @@ Json steps_spec() {
   return j;
 }
 
-void expect_error(const Json& spec, const std::string& field, const std::string& value,
-                  const std::string& message_part) {
-  try {
-    parse_campaign_spec(spec.dump());
-    ADD_FAILURE() << "no error for " << spec.dump();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field) << e.what();
-    EXPECT_EQ(e.value(), value) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
+using test::expect_spec_error;
 
 DimensionlessPoint base_of(const Json& spec) { return parse_campaign_spec(spec.dump()).base; }
 
@@ -85,25 +76,25 @@ TEST(SpecProtocol, SteadyPointsKeepTheirHash) {
 TEST(SpecProtocol, KeysOfTheProtocolAreRequiredAndOthersRefused) {
   Json j = reversal_spec();
   j["base"].erase("reversal_strain");
-  expect_error(j, "base.reversal_strain", "(missing)", "with protocol \"reversal\"");
+  expect_spec_error(j, "base.reversal_strain", "(missing)", "with protocol \"reversal\"");
   j = oscillatory_spec();
   j["base"]["strain"] = 3;
-  expect_error(j, "base.strain", "3", "is a parameter of protocol \"steady\" or \"reversal\"");
+  expect_spec_error(j, "base.strain", "3", "is a parameter of protocol \"steady\" or \"reversal\"");
   j = oscillatory_spec();
   j["base"].erase("cycles");
-  expect_error(j, "base.cycles", "(missing)", "required key 'cycles'");
+  expect_spec_error(j, "base.cycles", "(missing)", "required key 'cycles'");
   j = oscillatory_spec();
   j["base"]["cycles"] = 2.5;
-  expect_error(j, "base.cycles", "2.5", "must be an integer");
+  expect_spec_error(j, "base.cycles", "2.5", "must be an integer");
   j = steady_spec();
   j["base"]["step_factor"] = 2;
-  expect_error(j, "base.step_factor", "2", "of protocol \"steps\"");
+  expect_spec_error(j, "base.step_factor", "2", "of protocol \"steps\"");
   j = steady_spec();
   j["base"]["protocol"] = "echo";
-  expect_error(j, "base.protocol", "\"echo\"", "must be one of \"steady\", \"reversal\"");
+  expect_spec_error(j, "base.protocol", "\"echo\"", "must be one of \"steady\", \"reversal\"");
   j = steady_spec();
   j["sweep"]["strain_amplitude"] = {0.1, -1};
-  expect_error(j, "sweep.strain_amplitude[1]", "-1", "must be > 0");
+  expect_spec_error(j, "sweep.strain_amplitude[1]", "-1", "must be > 0");
 }
 
 TEST(SpecProtocol, ProtocolsRunUnderTheirControlModesOnly) {
@@ -113,20 +104,20 @@ TEST(SpecProtocol, ProtocolsRunUnderTheirControlModesOnly) {
   j["base"].erase("stokes_number");
   j["base"]["stress_stiffness_number"] = 1e-4;
   j["base"]["stress_stokes_number"] = 0.1;
-  expect_error(j, "base.protocol", "\"oscillatory\"", "runs under control \"rate\", not");
+  expect_spec_error(j, "base.protocol", "\"oscillatory\"", "runs under control \"rate\", not");
   j = steps_spec();
   j["base"]["control"] = "pressure";
   j["base"]["viscous_number"] = 0.01;
-  expect_error(j, "base.protocol", "\"steps\"", "\"rate\" or \"stress\", not \"pressure\"");
+  expect_spec_error(j, "base.protocol", "\"steps\"", "\"rate\" or \"stress\", not \"pressure\"");
   j = reversal_spec();
   j["base"]["target_error"] = 0.05;
-  expect_error(j, "base.target_error", "0.05", "has its own length");
+  expect_spec_error(j, "base.target_error", "0.05", "has its own length");
   j = steps_spec();
   j["base"]["step_factor"] = 1;
-  expect_error(j, "base.step_factor", "1", "is steady shear");
+  expect_spec_error(j, "base.step_factor", "1", "is steady shear");
   j = steps_spec();
   j["base"]["step_strain"] = 0.001;
-  expect_error(j, "base.step_strain", "0.001", "at most 100 are run");
+  expect_spec_error(j, "base.step_strain", "0.001", "at most 100 are run");
 }
 
 TEST(SpecProtocol, StepPlans) {

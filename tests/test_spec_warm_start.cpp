@@ -16,6 +16,7 @@
 #include "spec/campaign_spec.h"
 #include "spec/lammps_mapping.h"
 #include "spec/point_hash.h"
+#include "spec_error_check.h"
 #include "spec_render_check.h"
 #include "temp_dir.h"
 
@@ -39,17 +40,7 @@ std::string read_text(const std::filesystem::path& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-void expect_error(const Json& spec, const std::string& field, const std::string& value,
-                  const std::string& message_part) {
-  try {
-    parse_campaign_spec(spec.dump());
-    ADD_FAILURE() << "no error for " << spec.dump();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field) << e.what();
-    EXPECT_EQ(e.value(), value) << e.what();
-    EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-  }
-}
+using test::expect_spec_error;
 
 TEST(WarmStartSpec, EachPointContinuesFromTheOneBeforeInTheSweepList) {
   const auto points = points_of(chain_spec());
@@ -196,35 +187,35 @@ TEST(WarmStartSpec, AChainOfTargetsHasNoApproach) {
 TEST(WarmStartSpec, RefusalsNameTheFieldAndValue) {
   Json unswept = chain_spec();
   unswept["sweep"] = Json::parse(R"({"mu": [0.1, 0.2]})");
-  expect_error(unswept, "chain", "\"phi\"", "is not swept");
+  expect_spec_error(unswept, "chain", "\"phi\"", "is not swept");
   Json unknown = chain_spec();
   unknown["chain"] = "phy";
-  expect_error(unknown, "chain", "\"phy\"", "phi");
+  expect_spec_error(unknown, "chain", "\"phy\"", "phi");
   Json not_string = chain_spec();
   not_string["chain"] = 1;
-  expect_error(not_string, "chain", "1", "must be the name of a swept key");
+  expect_spec_error(not_string, "chain", "1", "must be the name of a swept key");
   Json not_chainable = chain_spec();
   not_chainable["chain"] = "mu";
   not_chainable["sweep"]["mu"] = {0.1, 0.2};
-  expect_error(not_chainable, "chain", "\"mu\"", "a chain continues along one of");
+  expect_spec_error(not_chainable, "chain", "\"mu\"", "a chain continues along one of");
   Json wrong_control = chain_spec();
   wrong_control["chain"] = "viscous_number";
   wrong_control["sweep"] = Json::parse(R"({"viscous_number": [0.1, 0.01]})");
-  expect_error(wrong_control, "chain", "\"viscous_number\"", "under control \"pressure\"");
+  expect_spec_error(wrong_control, "chain", "\"viscous_number\"", "under control \"pressure\"");
   Json protocol = chain_spec();
   protocol["base"]["protocol"] = "reversal";
   protocol["base"]["reversal_strain"] = 1;
-  expect_error(protocol, "base.start", "\"continue\"", "protocol \"reversal\"");
+  expect_spec_error(protocol, "base.start", "\"continue\"", "protocol \"reversal\"");
   Json fresh_approach = chain_spec();
   fresh_approach["base"]["start"] = "fresh";
   fresh_approach["base"]["approach_strain"] = 0.3;
-  expect_error(fresh_approach, "base.approach_strain", "0.3", "start \"continue\"");
+  expect_spec_error(fresh_approach, "base.approach_strain", "0.3", "start \"continue\"");
   Json bad_start = chain_spec();
   bad_start["base"]["start"] = "warm";
-  expect_error(bad_start, "base.start", "\"warm\"", "\"fresh\", \"continue\"");
+  expect_spec_error(bad_start, "base.start", "\"warm\"", "\"fresh\", \"continue\"");
   Json negative = chain_spec();
   negative["base"]["approach_strain"] = -1;
-  expect_error(negative, "base.approach_strain", "-1", "> 0");
+  expect_spec_error(negative, "base.approach_strain", "-1", "> 0");
 }
 
 TEST(WarmStartSpec, ThePointFileKeepsTheLink) {
