@@ -149,17 +149,18 @@ TEST(WarmStartSpec, AContinuedPointHasItsChainsParticlesAndAnApproach) {
   fresh.continues_from.clear();
   fresh.chain_phi = 0;
   EXPECT_NE(map_to_lammps(fresh).n_large, head.n_large);
-  // The approach from 0.50 to 0.55: |ln(0.55/0.50)| / kApproachVolumeRate = 0.191 strain
-  // at the point's rate and timestep; a small step (0.53 -> 0.55) still takes
+  // The approach from 0.53 to 0.55: |ln(0.55/0.53)| / kApproachVolumeRate = 0.371 strain
+  // at the point's rate and timestep; a small step (0.549 -> 0.55) still takes
   // kMinApproachStrain.
   EXPECT_EQ(points[2].previous_phi, 0.53);
-  EXPECT_EQ(default_approach_strain(points[2]), kMinApproachStrain);
-  EXPECT_EQ(next.approach_steps,
-            std::llround(kMinApproachStrain / (next.shear_rate * next.timestep)));
-  DimensionlessPoint big_step = points[2];
-  big_step.previous_phi = 0.50;
-  EXPECT_NEAR(default_approach_strain(big_step), std::log(0.55 / 0.50) / kApproachVolumeRate,
+  EXPECT_NEAR(default_approach_strain(points[2]), std::log(0.55 / 0.53) / kApproachVolumeRate,
               1e-12);
+  EXPECT_EQ(next.approach_steps,
+            std::llround(std::log(0.55 / 0.53) / kApproachVolumeRate /
+                         (next.shear_rate * next.timestep)));
+  DimensionlessPoint small_step = points[2];
+  small_step.previous_phi = 0.549;
+  EXPECT_EQ(default_approach_strain(small_step), kMinApproachStrain);
   // Down the chain (a dilation) the same rule holds.
   DimensionlessPoint down = points[2];
   down.previous_phi = 0.65;
@@ -169,6 +170,11 @@ TEST(WarmStartSpec, AContinuedPointHasItsChainsParticlesAndAnApproach) {
   custom["base"]["approach_strain"] = 0.5;
   const LammpsSettings slow = map_to_lammps(points_of(custom)[1]);
   EXPECT_EQ(slow.approach_steps, std::llround(0.5 / (slow.shear_rate * slow.timestep)));
+  // The approach strain a point runs is part of its identity, given or by the rule: a
+  // changed rule gives new points, not old results under old hashes.
+  EXPECT_NE(canonical_point_json(points[2]).find("\"approach_strain\":0.37"), std::string::npos)
+      << canonical_point_json(points[2]);
+  EXPECT_EQ(canonical_point_json(points[0]).find("approach_strain"), std::string::npos);
 }
 
 TEST(WarmStartSpec, AChainOfTargetsHasNoApproach) {

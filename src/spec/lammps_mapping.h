@@ -86,11 +86,11 @@ inline constexpr double kMaxAdhesionOverlap = 0.01;
 // from its predecessor's phi to its own by an isotropic affine compression (or dilation)
 // under shear, |d ln V| per unit shear strain at most kApproachVolumeRate, over at least
 // kMinApproachStrain, unless approach_strain says otherwise. Measured on the 6-point
-// curve (8 replicas each): at 0.5-0.6 and at 0.1 per strain every point from phi 0.5 up
-// agreed with its cold start within 1 combined s.e., and the stress spike the compression
-// leaves decays within 0.1-0.3 strain, which the MSER cut removes; a slower approach only
-// costs more.
-inline constexpr double kApproachVolumeRate = 0.5;
+// curve (8 replicas each): at 0.1 per strain every point from phi 0.5 up agreed with its
+// cold start within 1 combined s.e.; at 0.5-0.6 per strain (0.2 strain) phi 0.5 and 0.58
+// came out 3-10 % low in some runs (up to 2.9 s.e.): a fast compression leaves the
+// packing looser in stress for longer than the MSER cut sees.
+inline constexpr double kApproachVolumeRate = 0.1;
 inline constexpr double kMinApproachStrain = 0.1;
 // The approach strain of a continued point along phi without approach_strain; 0 for a
 // point that continues from none.

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <map>
 
+#include "spec/lammps_mapping.h"
+
 namespace rheo {
 namespace {
 
@@ -76,7 +78,13 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   // A continued point is its chain: the state it starts from is the hash of the point
   // before it, so a changed neighbour gives new points from it on (docs/spec.md).
   if (p.start != StartMode::fresh) all["start"] = fmt::format("\"{}\"", to_string(p.start));
-  if (p.approach_strain != 0) all["approach_strain"] = canonical_real(p.approach_strain);
+  // The approach strain a continued point runs, given or by the rule (so that a changed
+  // rule gives new points rather than old results under the same hash).
+  const double approach =
+      p.approach_strain != 0 ? p.approach_strain
+      : !p.continues_from.empty() && p.previous_phi != p.phi ? default_approach_strain(p)
+                                                              : 0;
+  if (approach != 0) all["approach_strain"] = canonical_real(approach);
   if (!p.continues_from.empty()) all["continues_from"] = fmt::format("\"{}\"", p.continues_from);
   if (p.chain_phi != 0) all["chain_phi"] = canonical_real(p.chain_phi);
   if (p.previous_phi != 0) all["previous_phi"] = canonical_real(p.previous_phi);
