@@ -24,10 +24,12 @@ FlowCurvePoint row(const std::string& hash, double phi, double eta, double err,
 }
 
 TEST(HistoryKeys, UpAndDownChainsAreOneHistoryGroupButTwoReplicaGroups) {
-  const std::string up = R"({"chain_phi":0.58,"continues_from":"aaaa","mu":0.1,"phi":0.61,
-    "previous_phi":0.6,"replica":1,"seed":1777,"start":"continue","strain":1,"target_error":0.05})";
-  const std::string down = R"({"chain_phi":0.64,"continues_from":"bbbb","mu":0.1,"phi":0.61,
-    "previous_phi":0.62,"replica":0,"seed":777,"start":"continue","strain":1,"target_error":0.05})";
+  const std::string up = R"({"approach_strain":0.16,"chain_phi":0.58,"continues_from":"aaaa",
+    "mu":0.1,"phi":0.61,"previous_phi":0.6,"replica":1,"seed":1777,"start":"continue",
+    "strain":1,"target_error":0.05})";
+  const std::string down = R"({"approach_strain":0.17,"chain_phi":0.64,"continues_from":"bbbb",
+    "mu":0.1,"phi":0.61,"previous_phi":0.62,"replica":0,"seed":777,"start":"continue",
+    "strain":1,"target_error":0.05})";
   const std::string fresh = R"({"mu":0.1,"phi":0.61,"replica":0,"seed":777,"strain":1.5,
     "target_error":0.05})";
   EXPECT_NE(replica_group_key(up), replica_group_key(down));

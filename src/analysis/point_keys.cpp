@@ -33,7 +33,7 @@ std::string replica_group_key(std::string_view point_json) {
 std::string history_group_key(std::string_view point_json) {
   nlohmann::json j = parse_object(point_json, "point_json");
   for (const char* key : {"seed", "replica", "dump_every", "continues_from", "start",
-                          "chain_phi", "previous_phi"})
+                          "chain_phi", "previous_phi", "approach_strain"})
     j.erase(key);
   // A steady run's mean is the same quantity whatever its length and stopping rule.
   if (!j.contains("protocol"))
@@ -43,7 +43,7 @@ std::string history_group_key(std::string_view point_json) {
 
 std::string flow_curve_key(std::string_view point_json) {
   return without(point_json, {"seed", "replica", "dump_every", "phi", "continues_from",
-                              "chain_phi", "previous_phi"});
+                              "chain_phi", "previous_phi", "approach_strain"});
 }
 
 std::vector<std::string> differing_keys(const std::vector<std::string>& flow_curve_keys) {

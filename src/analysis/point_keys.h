@@ -14,14 +14,15 @@ namespace rheo::analysis {
 // Throws std::runtime_error on text that is not a JSON object.
 std::string replica_group_key(std::string_view point_json);
 
-// The same without the history too (`start`, `chain_phi`, `previous_phi`) and, for a
+// The same without the history too (`start`, `chain_phi`, `previous_phi`,
+// `approach_strain`) and, for a
 // steady run, its length and stopping rule (`strain`, `target_error`, `max_strain`):
 // points that should give the same eta_r whatever state they started from
 // (history_check.h compares them).
 std::string history_group_key(std::string_view point_json);
 
-// replica_group_key without `phi` and the chain's `chain_phi` and `previous_phi`: points
-// on one flow curve eta_r(phi) share it.
+// replica_group_key without `phi` and the chain's `chain_phi`, `previous_phi` and
+// `approach_strain`: points on one flow curve eta_r(phi) share it.
 std::string flow_curve_key(std::string_view point_json);
 
 // The names, sorted, of the keys whose values differ among these flow_curve_keys (a key
