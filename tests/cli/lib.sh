@@ -70,6 +70,21 @@ wait_for_thermo_rows() {
   fail "the shear run did not reach $want thermo rows: $(cat ${3:-/dev/null} 2>/dev/null)"
 }
 
+# Waits (up to 2 minutes) until file $2 has a line matching regex $3, then 1 s more, then
+# kills process $1 without warning and waits for it (it must still be running).
+kill_after_line() {
+  local pid=$1 file=$2 pattern=$3
+  for _ in $(seq 1 600); do
+    if grep -q "$pattern" "$file" 2>/dev/null; then
+      sleep 1; break
+    fi
+    sleep 0.2
+  done
+  kill -9 "$pid" || fail "the run ended before it was killed (make its points longer)"
+  wait "$pid" 2>/dev/null || true
+  sleep 0.5
+}
+
 # Waits (up to 90 s) until the first point folder under $2 holds two restart files, then
 # kills process $1 without warning and waits for it; sets dir to that point folder.
 kill_after_two_restart_files() {

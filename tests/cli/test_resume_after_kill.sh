@@ -8,15 +8,7 @@ tiny_spec "$WORK/spec.json" resume "[0.45, 0.5, 0.55]" 0.3
 "$BIN" run "$WORK/spec.json" --db "$db" --jobs 1 > "$WORK/first.out" 2>&1 &
 pid=$!
 # Wait until the second point's shear run has written rows, then kill without warning.
-for _ in $(seq 1 600); do
-  if grep -q "^\[2/3\].*started" "$WORK/first.out" 2>/dev/null; then
-    sleep 1; break
-  fi
-  sleep 0.2
-done
-kill -9 "$pid" || fail "the run ended before it was killed (make its points longer)"
-wait "$pid" 2>/dev/null || true
-sleep 0.5
+kill_after_line "$pid" "$WORK/first.out" "^\\[2/3\\].*started"
 pgrep -f "rheo-campaign-lammps worker $WORK" >/dev/null && fail "a worker outlived its orchestrator"
 
 done_before=$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")

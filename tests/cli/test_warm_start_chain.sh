@@ -36,15 +36,7 @@ grep -q "3 points in 1 chains along phi, in 1 array tasks" "$WORK/dry.out" ||
 # kill -9 while the second point shears.
 "$BIN" run "$WORK/spec.json" --db "$db" --jobs 2 > "$WORK/first.out" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  if grep -q "^\[2/3\].*started (continues from" "$WORK/first.out" 2>/dev/null; then
-    sleep 1; break
-  fi
-  sleep 0.2
-done
-kill -9 "$pid" || fail "the run ended before it was killed (make its points longer)"
-wait "$pid" 2>/dev/null || true
-sleep 0.5
+kill_after_line "$pid" "$WORK/first.out" "^\\[2/3\\].*started (continues from"
 # The third point waited for the second: it never started.
 grep -q "^\[3/3\]" "$WORK/first.out" && fail "the third point started before the second ended"
 [ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'done'")" -eq 1 ] ||
