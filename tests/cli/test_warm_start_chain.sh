@@ -2,7 +2,8 @@
 # final state of the one before; kill -9 in the middle and the same command again finishes
 # the chain, every point done once, each continuing from its own predecessor; render and
 # array --dry-run show the chain; a point whose predecessor's state is gone fails with the
-# reason, and so does the rest of its chain.
+# reason, and so does the rest of its chain; a chain of J targets runs no approach and
+# starts where the point before ended.
 source "$(dirname "$0")/lib.sh"
 
 chain_spec() {  # $1 file, $2 JSON list of phi
@@ -92,3 +93,27 @@ grep -q "continues from, [0-9a-f]*, failed in this run" <<<"$chained" ||
   fail "phi 0.57: unexpected reason '$chained'"
 echo "missing state: '$missing'"
 echo "rest of the chain: '$chained'"
+
+# A chain of targets (J under imposed pressure): no approach step, the next point starts
+# at the volume fraction where the one before ended.
+cat > "$WORK/j.json" <<JSON
+{
+  "name": "jchain", "chain": "viscous_number",
+  "base": {"a_over_L": 0.12, "stiffness_number": 1e-4, "stokes_number": 0.05, "mu": 0.1,
+           "phi": 0.55, "strain": 0.3, "seed": 4242, "control": "pressure", "start": "continue"},
+  "sweep": {"viscous_number": [0.1, 0.03]}
+}
+JSON
+"$BIN" run "$WORK/j.json" --db "$WORK/j.db" --jobs 2 > "$WORK/j.out" 2>&1 ||
+  fail "J chain: $(cat "$WORK/j.out")"
+first=$(sqlite3 "$WORK/j.db" "SELECT point_hash FROM points WHERE json_extract(point_json, '$.viscous_number') = 0.1")
+second=$(sqlite3 "$WORK/j.db" "SELECT point_hash FROM points WHERE json_extract(point_json, '$.viscous_number') = 0.03")
+ended=$(sed -n 's/.*"volume_fraction": *\([0-9.eE+-]*\).*/\1/p' "$WORK/j.runs/$first/control.json")
+steps=$(sqlite3 "$WORK/j.db" "SELECT json_extract(pr.analysis_json, '$.approach.steps') FROM point_results pr
+                              JOIN runs r ON r.id = pr.run_id WHERE r.point_hash = '$second'")
+began=$(sqlite3 "$WORK/j.db" "SELECT json_extract(pr.analysis_json, '$.approach.phi_before') FROM point_results pr
+                              JOIN runs r ON r.id = pr.run_id WHERE r.point_hash = '$second'")
+[ "$steps" = 0 ] || fail "J chain: the approach ran $steps steps, expected none"
+awk -v a="$ended" -v b="$began" 'BEGIN { exit !(a - b < 1e-6 && b - a < 1e-6) }' ||
+  fail "J chain: the second point began at phi $began, the first ended at $ended"
+echo "J chain: the second point began at phi $began, where the first ended ($ended)"
