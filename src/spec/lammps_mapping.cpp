@@ -46,6 +46,12 @@ double default_approach_strain(const DimensionlessPoint& point) {
                   std::abs(std::log(point.phi / point.previous_phi)) / kApproachVolumeRate);
 }
 
+double approach_strain(const DimensionlessPoint& point) {
+  if (point.approach_strain > 0) return point.approach_strain;
+  const bool along_phi = !point.continues_from.empty() && point.previous_phi != point.phi;
+  return along_phi ? default_approach_strain(point) : 0;
+}
+
 LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   LammpsSettings s;  // a, rho, k_n keep their seed values
   const double a = s.radius_small;
@@ -206,9 +212,8 @@ LammpsSettings map_to_lammps(const DimensionlessPoint& point) {
   // along a target, none (the state is passed on as it is).
   s.continued = !point.continues_from.empty();
   if (s.continued && point.previous_phi != point.phi) {
-    const double strain = point.approach_strain > 0 ? point.approach_strain
-                                                    : default_approach_strain(point);
-    s.approach_steps = std::max<std::int64_t>(1, saturating_round(strain / strain_per_step));
+    s.approach_steps =
+        std::max<std::int64_t>(1, saturating_round(approach_strain(point) / strain_per_step));
   }
 
   s.seed_large = point.seed;

@@ -95,6 +95,9 @@ inline constexpr double kMinApproachStrain = 0.1;
 // The approach strain of a continued point along phi without approach_strain; 0 for a
 // point that continues from none.
 double default_approach_strain(const DimensionlessPoint& point);
+// The approach strain the point runs (and its identity holds): approach_strain when given,
+// else the default along phi; 0 for a point that continues from none or along a target.
+double approach_strain(const DimensionlessPoint& point);
 
 // Number of steps of a step program: the last may be shorter than step_strain.
 std::int64_t program_step_count(const DimensionlessPoint& point);

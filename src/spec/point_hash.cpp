@@ -80,10 +80,7 @@ std::string canonical_point_json(const DimensionlessPoint& p) {
   if (p.start != StartMode::fresh) all["start"] = fmt::format("\"{}\"", to_string(p.start));
   // The approach strain a continued point runs, given or by the rule (so that a changed
   // rule gives new points rather than old results under the same hash).
-  const double approach =
-      p.approach_strain != 0 ? p.approach_strain
-      : !p.continues_from.empty() && p.previous_phi != p.phi ? default_approach_strain(p)
-                                                              : 0;
+  const double approach = approach_strain(p);
   if (approach != 0) all["approach_strain"] = canonical_real(approach);
   if (!p.continues_from.empty()) all["continues_from"] = fmt::format("\"{}\"", p.continues_from);
   if (p.chain_phi != 0) all["chain_phi"] = canonical_real(p.chain_phi);
