@@ -197,59 +197,63 @@ class CampaignRun {
     }
   }
 
-  // Points of the share in order, each once its chain lets it: a fresh point at once, a
-  // continued one when the point it continues from is done and has left its final state.
+  // What a waiting point of the share may do now (point_chains.h): a fresh point starts;
+  // a continued one starts once the point it continues from is done and left its final
+  // state, waits while that one waits or runs here, fails when it failed here or left no
+  // state, and is blocked when that one is out of this run's hands (running elsewhere,
+  // interrupted, taken by another orchestrator).
+  enum class ChainGate { start, wait, previous_failed, state_missing, blocked };
+  ChainGate gate(std::size_t k) const {
+    const std::string& previous = share_[k]->point.continues_from;
+    if (previous.empty()) return ChainGate::start;
+    const auto in_share = share_index_.find(previous);
+    if (in_share != share_index_.end()) {
+      const ShareState before = share_state_[in_share->second];
+      if (before == ShareState::waiting || before == ShareState::started) return ChainGate::wait;
+      if (before == ShareState::failed) return ChainGate::previous_failed;
+    }
+    if (!done_.count(previous)) return ChainGate::blocked;
+    std::error_code ec;
+    return fs::exists(work_root_ / previous / kFinalStateFile, ec) ? ChainGate::start
+                                                                   : ChainGate::state_missing;
+  }
+
+  // Points of the share in order, each once its chain lets it.
   void start_free_slots() {
     for (std::size_t k = 0; k < share_.size(); ++k) {
       if (static_cast<int>(active_.size()) >= options_.jobs) return;
       if (share_state_[k] != ShareState::waiting) continue;
       const PointRecord& record = *share_[k];
       const std::string& previous = record.point.continues_from;
-      if (previous.empty()) {
-        share_state_[k] = start(record) ? ShareState::started : ShareState::skipped;
-        continue;
+      switch (gate(k)) {
+        case ChainGate::start:
+          share_state_[k] = start(record) ? ShareState::started : ShareState::skipped;
+          break;
+        case ChainGate::previous_failed:
+          share_state_[k] = ShareState::failed;
+          fail_unstarted(record, fmt::format("not run: the point it continues from, {}, failed "
+                                             "in this run (rerun the campaign to retry both)",
+                                             previous));
+          break;
+        case ChainGate::state_missing:
+          share_state_[k] = ShareState::failed;
+          fail_unstarted(record,
+                         fmt::format("not run: the point it continues from, {}, is done but its "
+                                     "final state {} is missing from its folder (another work "
+                                     "folder?)",
+                                     previous, (work_root_ / previous / kFinalStateFile).string()));
+          break;
+        case ChainGate::wait:     // its turn comes after the one before it
+        case ChainGate::blocked:  // report_waiting says so
+          break;
       }
-      const auto in_share = share_index_.find(previous);
-      const bool previous_waits = in_share != share_index_.end() &&
-                                  (share_state_[in_share->second] == ShareState::waiting ||
-                                   share_state_[in_share->second] == ShareState::started);
-      if (previous_waits) continue;  // its turn comes after the one before it
-      if (in_share != share_index_.end() && share_state_[in_share->second] == ShareState::failed) {
-        share_state_[k] = ShareState::failed;
-        fail_unstarted(record, fmt::format("not run: the point it continues from, {}, failed "
-                                           "in this run (rerun the campaign to retry both)",
-                                           previous));
-        continue;
-      }
-      if (!done_.count(previous)) continue;  // running elsewhere: report_waiting says so
-      std::error_code ec;
-      if (!fs::exists(work_root_ / previous / kFinalStateFile, ec)) {
-        share_state_[k] = ShareState::failed;
-        fail_unstarted(record, fmt::format("not run: the point it continues from, {}, is done "
-                                           "but its final state {} is missing from its folder "
-                                           "(another work folder?)",
-                                           previous, (work_root_ / previous / kFinalStateFile)
-                                                         .string()));
-        continue;
-      }
-      share_state_[k] = start(record) ? ShareState::started : ShareState::skipped;
     }
   }
 
-  // Whether a point of the share waits for something this run will still decide: a
-  // fresh point, or one whose predecessor is done, or waiting, running or failed here.
+  // Whether a point of the share waits for something this run will still decide.
   bool startable() const {
-    for (std::size_t k = 0; k < share_.size(); ++k) {
-      if (share_state_[k] != ShareState::waiting) continue;
-      const std::string& previous = share_[k]->point.continues_from;
-      if (previous.empty() || done_.count(previous)) return true;
-      const auto in_share = share_index_.find(previous);
-      if (in_share == share_index_.end()) continue;
-      const ShareState before = share_state_[in_share->second];
-      if (before == ShareState::waiting || before == ShareState::started ||
-          before == ShareState::failed)
-        return true;
-    }
+    for (std::size_t k = 0; k < share_.size(); ++k)
+      if (share_state_[k] == ShareState::waiting && gate(k) != ChainGate::blocked) return true;
     return false;
   }
 
